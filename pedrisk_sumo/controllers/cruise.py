@@ -1,0 +1,39 @@
+"""``cruise``: tracks the speed limit and sees and yields to nothing.
+
+The physics reference for benchmarks (the bare SUMO loop plus the thinnest
+possible controller), not a stub of the proposed controller: it will run over
+any pedestrian in its way.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from pedrisk_sumo.controllers.base import Decision
+from pedrisk_sumo.core.snapshot import Snapshot
+
+
+@dataclass(frozen=True)
+class CruiseParams:
+    #: Speed-error time constant [s]; chosen here: reaches the limit from a
+    #: standstill without overshoot in a few seconds, like a calm driver.
+    time_constant_s: float = 1.0
+    #: Acceleration bound [m/s^2]; chosen here: 2 m/s^2 is a common comfort
+    #: bound for passenger cars (the same as the proposed controller's a_comfort).
+    max_abs_accel_mps2: float = 2.0
+
+
+class CruiseController:
+    """a = clip((v_limit - v) / tau, -a_max, a_max)."""
+
+    def __init__(self, params: CruiseParams | None = None) -> None:
+        self.params = params or CruiseParams()
+
+    def reset(self) -> None:
+        """Stateless: nothing to reset."""
+
+    def act(self, snapshot: Snapshot) -> Decision:
+        p = self.params
+        error = snapshot.road.speed_limit - snapshot.ego.speed
+        accel = max(-p.max_abs_accel_mps2, min(p.max_abs_accel_mps2, error / p.time_constant_s))
+        return Decision(acceleration=accel, state="cruise")

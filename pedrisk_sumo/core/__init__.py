@@ -1,0 +1,1 @@
+"""The pure core: plain frozen data in, decisions out. Never imports a simulator."""

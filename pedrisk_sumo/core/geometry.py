@@ -1,0 +1,121 @@
+"""Small pure plane-geometry helpers: oriented rectangles and a path frame.
+
+Coordinates are SUMO's network coordinates in metres; headings are radians
+counter-clockwise from +x (mathematical convention, not SUMO's navigational
+degrees, which the adapters convert).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Footprint:
+    """An oriented rectangle: a vehicle's outline seen from above."""
+
+    x: float  #: centre [m]
+    y: float  #: centre [m]
+    heading: float  #: [rad], counter-clockwise from +x
+    length: float  #: [m]
+    width: float  #: [m]
+
+    @staticmethod
+    def from_front(x: float, y: float, heading: float, length: float, width: float) -> Footprint:
+        """The footprint of a vehicle whose front-bumper centre is at (x, y)."""
+        return Footprint(
+            x - 0.5 * length * math.cos(heading),
+            y - 0.5 * length * math.sin(heading),
+            heading,
+            length,
+            width,
+        )
+
+    @property
+    def front(self) -> tuple[float, float]:
+        """Front-bumper centre [m]."""
+        return (
+            self.x + 0.5 * self.length * math.cos(self.heading),
+            self.y + 0.5 * self.length * math.sin(self.heading),
+        )
+
+    def corners(self) -> tuple[tuple[float, float], ...]:
+        """The four corners, counter-clockwise from front-left."""
+        c, s = math.cos(self.heading), math.sin(self.heading)
+        hl, hw = 0.5 * self.length, 0.5 * self.width
+        local = ((hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw))
+        return tuple((self.x + c * u - s * v, self.y + s * u + c * v) for u, v in local)
+
+    def distance_to(self, px: float, py: float) -> float:
+        """Euclidean distance from a point to the rectangle (0 inside) [m]."""
+        c, s = math.cos(self.heading), math.sin(self.heading)
+        dx, dy = px - self.x, py - self.y
+        u, v = c * dx + s * dy, -s * dx + c * dy
+        ou = max(abs(u) - 0.5 * self.length, 0.0)
+        ov = max(abs(v) - 0.5 * self.width, 0.0)
+        return math.hypot(ou, ov)
+
+
+@dataclass(frozen=True)
+class PathFrame:
+    """A polyline (the ego's lane centreline) used as a curvilinear frame.
+
+    ``s`` is the arc length from the first point, ``l`` the signed lateral
+    offset, positive to the left of the direction of travel.
+    """
+
+    points: tuple[tuple[float, float], ...]
+
+    def __post_init__(self) -> None:
+        if len(self.points) < 2:
+            raise ValueError("a path needs at least two points")
+
+    @cached_property
+    def _arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        pts = np.asarray(self.points, dtype=float)
+        seg = np.diff(pts, axis=0)
+        seg_len = np.hypot(seg[:, 0], seg[:, 1])
+        keep = seg_len > 1e-9
+        if not keep.all():  # drop zero-length segments (repeated points)
+            pts = np.vstack([pts[0], pts[1:][keep]])
+            seg, seg_len = seg[keep], seg_len[keep]
+        s0 = np.concatenate([[0.0], np.cumsum(seg_len)])
+        return pts, seg / seg_len[:, None], seg_len, s0
+
+    @property
+    def length(self) -> float:
+        """Total arc length [m]."""
+        return float(self._arrays[3][-1])
+
+    def project(self, x: float, y: float) -> tuple[float, float]:
+        """(s, l) of a point: arc length of its nearest point on the path and
+        signed lateral offset. Points beyond the ends extend the end segments."""
+        pts, unit, seg_len, s0 = self._arrays
+        rel = np.array([x, y]) - pts[:-1]
+        t = np.einsum("ij,ij->i", rel, unit)
+        t_clamped = np.clip(t, 0.0, seg_len)
+        t_clamped[0] = min(t[0], seg_len[0])  # extend before the start
+        t_clamped[-1] = max(t[-1], 0.0) if len(t) > 1 else t[-1]  # and past the end
+        nearest = pts[:-1] + unit * t_clamped[:, None]
+        dist2 = np.sum((np.array([x, y]) - nearest) ** 2, axis=1)
+        i = int(np.argmin(dist2))
+        cross = unit[i, 0] * rel[i, 1] - unit[i, 1] * rel[i, 0]
+        return float(s0[i] + t_clamped[i]), float(cross)
+
+    def point(self, s: float, l: float = 0.0) -> tuple[float, float]:  # noqa: E741
+        """World (x, y) of path coordinates (s, l); extrapolates past the ends."""
+        pts, unit, seg_len, s0 = self._arrays
+        i = int(np.clip(np.searchsorted(s0, s, side="right") - 1, 0, len(seg_len) - 1))
+        ux, uy = unit[i]
+        base = pts[i] + unit[i] * (s - s0[i])
+        return float(base[0] - uy * l), float(base[1] + ux * l)
+
+    def heading(self, s: float) -> float:
+        """Direction of travel at arc length s [rad]."""
+        _, unit, seg_len, s0 = self._arrays
+        i = int(np.clip(np.searchsorted(s0, s, side="right") - 1, 0, len(seg_len) - 1))
+        return math.atan2(unit[i, 1], unit[i, 0])

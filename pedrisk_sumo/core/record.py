@@ -1,0 +1,45 @@
+"""What an episode leaves behind: one record per step and the outcome."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+FINISHED, COLLISION, TIMEOUT = "finished", "collision", "timeout"
+
+
+@dataclass(frozen=True)
+class StepRecord:
+    """The state after one step, and the decision that led to it."""
+
+    time: float  #: since the episode's start [s]
+    s: float  #: ego front bumper along the street [m]
+    speed: float  #: [m/s]
+    acceleration: float  #: realised over the step [m/s^2]
+    commanded: float  #: commanded acceleration [m/s^2]
+    state: str  #: the controller's state for this step
+    emergency: bool  #: emergency braking during this step
+    target: str | None  #: pedestrian yielded to / braked for
+    min_ped_gap: float  #: clearance between the ego's outline and the nearest pedestrian's body [m]
+
+
+@dataclass(frozen=True)
+class EpisodeResult:
+    scenario: str
+    controller: str
+    seed: int
+    outcome: str  #: FINISHED, COLLISION or TIMEOUT
+    collided_with: str | None  #: pedestrian hit, if any
+    end_time: float  #: episode duration [s]
+    step_length: float  #: [s]
+    steps: tuple[StepRecord, ...]
+    n_parked: int
+    n_pedestrians: int
+    n_crossing: int  #: pedestrians who cross (crosswalk or mid-block)
+
+    @property
+    def finished(self) -> bool:
+        return self.outcome == FINISHED
+
+    @property
+    def collision(self) -> bool:
+        return self.outcome == COLLISION

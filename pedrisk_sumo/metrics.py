@@ -1,0 +1,176 @@
+"""The paper's metrics (sec. IV-A), computed from episode records.
+
+Definitions (``docs/metrics.md`` has the long form):
+
+- **mt1, yields (successful/unsuccessful).** Per episode and pedestrian: the
+  ego *yielded to* a pedestrian if some step's decision named it as target
+  without emergency braking; it *failed* a pedestrian if it emergency-braked
+  for it (a decision naming it with ``emergency``) or collided with it. A
+  yield is successful if the pedestrian was yielded to and not failed;
+  unsuccessful if failed. Summed over finished episodes (the paper counts
+  yields of successful path completions only, sec. V); ``mt1_all`` sums all.
+- **mt2, deceleration (mean, std).** Realised accelerations below
+  ``-DECEL_EPS_MPS2``, pooled over every step of every episode [m/s^2]
+  (negative numbers, like the paper's Table II).
+- **mt3, successful finishes.** Episodes in which the ego left the street's
+  end without a collision and within the time limit.
+- **mt4, time of emergency braking (mean, std).** Seconds with an emergency
+  decision per episode, over finished episodes (paper's convention);
+  ``mt4_all`` over all.
+- Travel time: episode duration of finished episodes [s]. Closest approach:
+  the smallest clearance between the ego's outline and a pedestrian's body.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import asdict, dataclass
+
+from pedrisk_sumo.core.record import EpisodeResult
+
+#: Accelerations above this (towards zero) are speed holding, not braking
+#: [m/s^2]; chosen here to ignore numerical noise of a held speed.
+DECEL_EPS_MPS2 = 0.01
+
+
+@dataclass(frozen=True)
+class EpisodeMetrics:
+    scenario: str
+    controller: str
+    seed: int
+    outcome: str
+    finished: bool
+    collision: bool
+    collided_with: str | None
+    yields_ok: int
+    yields_failed: int
+    decel_n: int  #: number of deceleration samples
+    decel_sum: float  #: [m/s^2]
+    decel_sumsq: float  #: [m^2/s^4]
+    ebrake_time_s: float
+    travel_time_s: float  #: NaN unless finished
+    min_ped_distance_m: float  #: inf without pedestrians
+    end_time_s: float
+    n_parked: int
+    n_pedestrians: int
+    n_crossing: int
+
+    @property
+    def decel_mean(self) -> float:
+        """Mean deceleration of this episode [m/s^2] (NaN without braking)."""
+        return self.decel_sum / self.decel_n if self.decel_n else math.nan
+
+    def as_row(self) -> dict:
+        row = asdict(self)
+        row["decel_mean"] = self.decel_mean
+        return row
+
+
+def episode_metrics(result: EpisodeResult) -> EpisodeMetrics:
+    yielded, failed = set(), set()
+    decel = []
+    ebrake_steps = 0
+    for step in result.steps:
+        if step.target is not None:
+            (failed if step.emergency else yielded).add(step.target)
+        ebrake_steps += step.emergency
+        if step.acceleration < -DECEL_EPS_MPS2:
+            decel.append(step.acceleration)
+    if result.collided_with is not None:
+        failed.add(result.collided_with)
+    return EpisodeMetrics(
+        scenario=result.scenario,
+        controller=result.controller,
+        seed=result.seed,
+        outcome=result.outcome,
+        finished=result.finished,
+        collision=result.collision,
+        collided_with=result.collided_with,
+        yields_ok=len(yielded - failed),
+        yields_failed=len(failed),
+        decel_n=len(decel),
+        decel_sum=math.fsum(decel),
+        decel_sumsq=math.fsum(a * a for a in decel),
+        ebrake_time_s=round(ebrake_steps * result.step_length, 9),
+        travel_time_s=result.end_time if result.finished else math.nan,
+        min_ped_distance_m=min((s.min_ped_gap for s in result.steps), default=math.inf),
+        end_time_s=result.end_time,
+        n_parked=result.n_parked,
+        n_pedestrians=result.n_pedestrians,
+        n_crossing=result.n_crossing,
+    )
+
+
+def _mean_std(values: Sequence[float]) -> dict[str, float]:
+    n = len(values)
+    if n == 0:
+        return {"mean": math.nan, "std": math.nan}
+    mean = math.fsum(values) / n
+    var = math.fsum((v - mean) ** 2 for v in values) / n
+    return {"mean": mean, "std": math.sqrt(var)}
+
+
+def summarize(episodes: Iterable[EpisodeMetrics]) -> dict:
+    """mt1-mt4, travel time and collisions of one controller's episodes."""
+    eps = list(episodes)
+    done = [e for e in eps if e.finished]
+    n = sum(e.decel_n for e in eps)
+    total = math.fsum(e.decel_sum for e in eps)
+    if n:
+        mean = total / n
+        var = max(math.fsum(e.decel_sumsq for e in eps) / n - mean * mean, 0.0)
+        mt2 = {"mean": mean, "std": math.sqrt(var)}
+    else:
+        mt2 = {"mean": math.nan, "std": math.nan}
+    return {
+        "episodes": len(eps),
+        "mt1": {
+            "successful": sum(e.yields_ok for e in done),
+            "unsuccessful": sum(e.yields_failed for e in done),
+        },
+        "mt1_all": {
+            "successful": sum(e.yields_ok for e in eps),
+            "unsuccessful": sum(e.yields_failed for e in eps),
+        },
+        "mt2": mt2,
+        "mt3": len(done),
+        "mt4": _mean_std([e.ebrake_time_s for e in done]),
+        "mt4_all": _mean_std([e.ebrake_time_s for e in eps]),
+        "travel_time": _mean_std([e.travel_time_s for e in done]),
+        "collisions": sum(e.collision for e in eps),
+        "timeouts": sum(e.outcome == "timeout" for e in eps),
+        "min_ped_distance_m": min((e.min_ped_distance_m for e in eps), default=math.inf),
+    }
+
+
+def format_table(summaries: dict[str, dict], scenario: str) -> str:
+    """Table II's layout (metrics as rows, controllers as columns), as Markdown."""
+    names = list(summaries)
+
+    def row(label: str, cell) -> str:
+        return f"| {label} | " + " | ".join(cell(summaries[c]) for c in names) + " |"
+
+    lines = [
+        f"| Metrics ({scenario}) | " + " | ".join(names) + " |",
+        "|---|" + "---|" * len(names),
+        row(
+            "mt1 yields (ok/failed)",
+            lambda s: f"({s['mt1']['successful']}/{s['mt1']['unsuccessful']})",
+        ),
+        row(
+            "mt2 decel (mean, std) [m/s^2]",
+            lambda s: f"({s['mt2']['mean']:.2f}, {s['mt2']['std']:.2f})",
+        ),
+        row(f"mt3 finishes (of {summaries[names[0]]['episodes']})", lambda s: f"{s['mt3']}"),
+        row(
+            "mt4 e-brake (mean, std) [s]",
+            lambda s: f"({s['mt4']['mean']:.2f}, {s['mt4']['std']:.2f})",
+        ),
+        row("collisions", lambda s: f"{s['collisions']}"),
+        row(
+            "travel time (mean, std) [s]",
+            lambda s: f"({s['travel_time']['mean']:.1f}, {s['travel_time']['std']:.1f})",
+        ),
+    ]
+    return "\n".join(lines)

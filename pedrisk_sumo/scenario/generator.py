@@ -1,0 +1,191 @@
+"""Episode layouts: parked cars and pedestrians drawn from a scenario and a seed.
+
+Pure: one ``numpy.random.Generator`` per episode, seeded by the episode seed,
+and a fixed order of draws, so the same (scenario, seed) always gives the same
+layout on every backend. ``docs/scenarios.md`` documents every number.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from pedrisk_sumo.scenario.spec import ParkingSpec, PedestrianSpec, ScenarioSpec
+from pedrisk_sumo.scenario.street import StreetGeometry
+
+RIGHT, LEFT = -1, 1  #: street sides, as the sign of the lateral offset l
+
+CROSSWALK, MIDBLOCK, SIDEWALK = "crosswalk", "midblock", "sidewalk"
+KINDS = (CROSSWALK, MIDBLOCK, SIDEWALK)
+
+#: Pedestrians wait this far from the kerb on the sidewalk [m]; chosen here.
+KERB_SETBACK_M = 0.5
+
+
+@dataclass(frozen=True)
+class ParkingSlot:
+    side: int  #: RIGHT or LEFT
+    s_start: float  #: [m]
+    s_end: float  #: [m]
+
+
+@dataclass(frozen=True)
+class ParkedCar:
+    id: str
+    side: int  #: RIGHT or LEFT
+    s_front: float  #: front bumper along the street [m] (cars face the travel direction)
+    length: float  #: [m]
+    width: float  #: [m]
+
+
+@dataclass(frozen=True)
+class PedestrianPlan:
+    """Where a pedestrian starts and how it will move.
+
+    Crossers (``crosswalk``, ``midblock``) wait at (s, l) until the ego's time to
+    arrival at s falls below ``trigger_tta_s``, then walk straight across at
+    ``speed`` to lateral offset ``target_l`` and stay there. Sidewalk walkers
+    walk along the sidewalk in ``direction`` (+1 with the traffic, -1 against)
+    from the start and stop at the street's end.
+    """
+
+    id: str
+    kind: str
+    s: float  #: [m]
+    l: float  #: [m]  # noqa: E741
+    speed: float  #: [m/s]
+    trigger_tta_s: float  #: [s]; infinite for sidewalk walkers
+    target_l: float  #: [m]; equal to l for sidewalk walkers
+    direction: int  #: along-street direction of walkers; 0 for crossers
+    hidden_by: str | None = None  #: the parked car a mid-block pedestrian waits behind
+
+    @property
+    def crosses(self) -> bool:
+        return self.kind != SIDEWALK
+
+
+@dataclass(frozen=True)
+class EpisodeLayout:
+    scenario: str
+    seed: int
+    street: StreetGeometry
+    parked: tuple[ParkedCar, ...]
+    pedestrians: tuple[PedestrianPlan, ...]
+
+
+def parking_slots(street: StreetGeometry, parking: ParkingSpec) -> tuple[ParkingSlot, ...]:
+    """All slots, right side first, each side from the street's start.
+
+    Slots fill the stretch before the crosswalk (from s = 0) and the stretch
+    after it (up to the street's end), keeping ``crosswalk_clearance_m`` free
+    on both sides of the crosswalk.
+    """
+    cw_start, cw_end = street.crosswalk_interval
+    slot = parking.slot_length_m
+    before_end = cw_start - parking.crosswalk_clearance_m
+    after_start = cw_end + parking.crosswalk_clearance_m
+    starts = [i * slot for i in range(int(math.floor(before_end / slot + 1e-9)))]
+    n_after = int(math.floor((street.length_m - after_start) / slot + 1e-9))
+    starts += [street.length_m - (n_after - i) * slot for i in range(n_after)]
+    return tuple(ParkingSlot(side, s, s + slot) for side in (RIGHT, LEFT) for s in starts)
+
+
+def generate(spec: ScenarioSpec, seed: int) -> EpisodeLayout:
+    """The layout of one episode: a pure function of the scenario and the seed."""
+    rng = np.random.default_rng(seed)
+    parked = _park(rng, spec)
+    pedestrians = _pedestrians(rng, spec, parked)
+    return EpisodeLayout(spec.name, seed, spec.street, parked, pedestrians)
+
+
+def _park(rng: np.random.Generator, spec: ScenarioSpec) -> tuple[ParkedCar, ...]:
+    p = spec.parking
+    slots = parking_slots(spec.street, p)
+    if p.count is not None:
+        n = int(rng.integers(p.count[0], p.count[1] + 1))
+    else:
+        n = int(round(rng.uniform(*p.occupancy) * len(slots)))
+    n = min(n, len(slots))
+    chosen = sorted(rng.choice(len(slots), size=n, replace=False).tolist()) if n else []
+    cars = []
+    for k, i in enumerate(chosen):
+        slot = slots[i]
+        front = slot.s_start + 0.5 * (p.slot_length_m + p.car_length_m)  # centred in its slot
+        cars.append(ParkedCar(f"parked{k}", slot.side, front, p.car_length_m, p.car_width_m))
+    return tuple(cars)
+
+
+def truncated_speeds(rng: np.random.Generator, p: PedestrianSpec, n: int) -> np.ndarray:
+    """n walking speeds ~ N(mean, std) truncated to [min, max] by resampling."""
+    out = np.empty(n)
+    for i in range(n):
+        while True:
+            v = rng.normal(p.speed_mean_mps, p.speed_std_mps)
+            if p.speed_min_mps <= v <= p.speed_max_mps:
+                out[i] = v
+                break
+    return out
+
+
+def _pedestrians(
+    rng: np.random.Generator, spec: ScenarioSpec, parked: tuple[ParkedCar, ...]
+) -> tuple[PedestrianPlan, ...]:
+    p, street = spec.pedestrians, spec.street
+    n = int(rng.integers(p.count[0], p.count[1] + 1))
+    w = p.kinds
+    probs = np.array([w.crosswalk, w.midblock, w.sidewalk]) / w.total
+    kinds = [KINDS[i] for i in rng.choice(3, size=n, p=probs)]
+    speeds = truncated_speeds(rng, p, n)
+    triggers = rng.uniform(*p.trigger_tta_s, size=n)
+    sides = np.where(rng.random(n) < 0.5, RIGHT, LEFT)
+    unit = rng.random((n, 2))  # two uniforms per pedestrian for positions/directions
+    # Gaps just past a parked car (seen from the approaching ego), far enough along.
+    gap = 0.5 * (spec.parking.slot_length_m - spec.parking.car_length_m)
+    hideouts = [c for c in parked if p.min_crossing_s_m <= c.s_front + gap <= street.length_m - 1.0]
+    order = rng.permutation(len(hideouts)).tolist()
+    wait_l = street.kerb_l_m + KERB_SETBACK_M
+    plans = []
+    for i, kind in enumerate(kinds):
+        side, u, v = int(sides[i]), float(unit[i, 0]), float(unit[i, 1])
+        pid = f"ped{i}"
+        if kind == CROSSWALK:
+            half = 0.5 * street.crosswalk_width_m - p.radius_m - 0.25
+            s = street.crosswalk_s_m + (2.0 * u - 1.0) * half
+            plans.append(
+                PedestrianPlan(
+                    pid, kind, s, side * wait_l, speeds[i], triggers[i], -side * wait_l, 0
+                )
+            )
+        elif kind == MIDBLOCK and order:
+            car = hideouts[order.pop()]
+            plans.append(
+                PedestrianPlan(
+                    pid,
+                    kind,
+                    car.s_front + gap,
+                    car.side * street.parking_lane_l_m,
+                    speeds[i],
+                    triggers[i],
+                    -car.side * wait_l,
+                    0,
+                    hidden_by=car.id,
+                )
+            )
+        elif kind == MIDBLOCK:
+            # No parked car left to hide behind: a visible jaywalker at the kerb.
+            s = p.min_crossing_s_m + u * (street.length_m - 1.0 - p.min_crossing_s_m)
+            plans.append(
+                PedestrianPlan(
+                    pid, kind, s, side * wait_l, speeds[i], triggers[i], -side * wait_l, 0
+                )
+            )
+        else:
+            s = u * street.length_m
+            direction = 1 if v < 0.5 else -1
+            l_walk = side * street.sidewalk_l_m
+            plans.append(
+                PedestrianPlan(pid, kind, s, l_walk, speeds[i], math.inf, l_walk, direction)
+            )
+    return tuple(plans)

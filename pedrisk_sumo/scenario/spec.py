@@ -1,0 +1,198 @@
+"""Scenario specification: the schema of ``scenarios/*.toml``, loaded strictly.
+
+Every value states where it comes from: the paper (Koc et al.) or "chosen
+here" with the reason. ``docs/scenarios.md`` explains the generator.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from pedrisk_sumo import paths
+from pedrisk_sumo.config import ConfigError, UnknownNameError, build, read_toml
+from pedrisk_sumo.scenario.street import StreetGeometry
+
+
+def _check_range(name: str, lo: float, hi: float, minimum: float = 0.0) -> None:
+    if not minimum <= lo <= hi:
+        raise ValueError(f"{name} must be [low, high] with {minimum:g} <= low <= high")
+
+
+@dataclass(frozen=True)
+class ParkingSpec:
+    """Parked cars in slots along both parking lanes."""
+
+    #: Slot length [m]; chosen here: a parallel-parking stall is about 6 m
+    #: (a 4.5 m car plus 1.5 m to manoeuvre), which leaves the 1.5 m gaps that
+    #: mid-block pedestrians step out of.
+    slot_length_m: float = 6.0
+    #: No parking this close to the crosswalk's edges [m]; chosen here after
+    #: the common rule of no parking within 5 m of a zebra crossing (e.g.
+    #: German StVO sec. 12), applied on both sides of it.
+    crosswalk_clearance_m: float = 5.0
+    #: Number of parked cars, drawn uniformly from [low, high] (sc1: "one or
+    #: two parked cars", paper sec. IV). Exactly one of count/occupancy is set.
+    count: tuple[int, int] | None = None
+    #: Fraction of slots taken, drawn uniformly from [low, high] (sc2 "multiple
+    #: parked cars"; sc3 "the parking slots are full" = [1, 1]).
+    occupancy: tuple[float, float] | None = None
+    #: Parked car length and width [m]; chosen here: a compact passenger car.
+    car_length_m: float = 4.5
+    car_width_m: float = 1.8
+
+    def __post_init__(self) -> None:
+        if (self.count is None) == (self.occupancy is None):
+            raise ValueError("set exactly one of count and occupancy")
+        if self.count is not None:
+            _check_range("count", *self.count)
+        if self.occupancy is not None:
+            _check_range("occupancy", *self.occupancy)
+            if self.occupancy[1] > 1.0:
+                raise ValueError("occupancy must be within [0, 1]")
+        if self.car_length_m + 0.2 > self.slot_length_m:
+            raise ValueError("slot_length_m must exceed car_length_m by at least 0.2 m")
+
+
+@dataclass(frozen=True)
+class KindWeights:
+    """Relative frequency of the three pedestrian kinds."""
+
+    crosswalk: float  #: cross at the marked crosswalk
+    midblock: float  #: step out from between parked cars, hidden until they emerge
+    sidewalk: float  #: walk along a sidewalk and never cross (paper sec. III)
+
+    def __post_init__(self) -> None:
+        if min(self.crosswalk, self.midblock, self.sidewalk) < 0 or self.total <= 0:
+            raise ValueError("kind weights must be non-negative and not all zero")
+
+    @property
+    def total(self) -> float:
+        return self.crosswalk + self.midblock + self.sidewalk
+
+    @property
+    def crossing_share(self) -> float:
+        """Expected fraction of pedestrians that cross."""
+        return (self.crosswalk + self.midblock) / self.total
+
+
+@dataclass(frozen=True)
+class PedestrianSpec:
+    #: Number of pedestrians, uniform on [low, high].
+    count: tuple[int, int]
+    kinds: KindWeights
+    #: Walking speed ~ N(mean, std) [m/s]: paper sec. III (after Saberi et al.).
+    speed_mean_mps: float = 1.5
+    speed_std_mps: float = 0.6
+    #: Truncation of the speed distribution [m/s]; chosen here: below 0.5 m/s
+    #: is shuffling rather than walking, above 2.5 m/s is running; resampled
+    #: (not clipped) so the shape inside the range stays Gaussian.
+    speed_min_mps: float = 0.5
+    speed_max_mps: float = 2.5
+    #: A crossing pedestrian starts when the ego's time to arrival at its
+    #: crossing line drops below a threshold drawn uniformly from this range
+    #: [s]; chosen here: accepted gaps of crossing pedestrians are mostly 2-8 s,
+    #: with a minority of risky ones below 2 s; 1.5-5 s keeps every crossing
+    #: one that matters to the ego and a share of them critical.
+    trigger_tta_s: tuple[float, float] = (1.5, 5.0)
+    #: Speed used for the time to arrival when the ego is slower [m/s]; chosen
+    #: here: a stopped ego still "arrives" at walking pace, so pedestrians cross
+    #: in front of a car that waits within a few metres of them.
+    trigger_min_ego_speed_mps: float = 0.5
+    #: Crossing lines lie at least this far along the street [m]; chosen here:
+    #: 15 m past the ego's start, beyond its stopping distance at the limit.
+    min_crossing_s_m: float = 20.0
+    #: Body radius [m]; chosen here: half a typical shoulder width.
+    radius_m: float = 0.25
+
+    def __post_init__(self) -> None:
+        _check_range("count", *self.count)
+        _check_range("trigger_tta_s", *self.trigger_tta_s)
+        if self.speed_std_mps < 0 or not 0 < self.speed_min_mps < self.speed_max_mps:
+            raise ValueError("need speed_std_mps >= 0 and 0 < speed_min_mps < speed_max_mps")
+        if self.speed_std_mps == 0 and not (
+            self.speed_min_mps <= self.speed_mean_mps <= self.speed_max_mps
+        ):
+            raise ValueError("with speed_std_mps = 0 the mean must lie in the speed range")
+        if self.radius_m <= 0 or self.trigger_min_ego_speed_mps <= 0:
+            raise ValueError("radius_m and trigger_min_ego_speed_mps must be positive")
+
+
+@dataclass(frozen=True)
+class EgoSpec:
+    #: Ego length and width [m]; chosen here: a compact passenger car.
+    length_m: float = 4.5
+    width_m: float = 1.8
+    #: Front bumper position at the start [m]; chosen here: just inside the street.
+    start_s_m: float = 5.0
+    #: Speed at the start [m/s]; chosen here: the ego enters from upstream at
+    #: the 30 km/h limit, so slowing down for caution costs deceleration too.
+    start_speed_mps: float = 30.0 / 3.6
+
+    def __post_init__(self) -> None:
+        if self.length_m <= 0 or self.width_m <= 0 or self.start_speed_mps < 0:
+            raise ValueError("ego dimensions must be positive and the start speed >= 0")
+        if self.start_s_m < self.length_m:
+            raise ValueError(
+                "start_s_m must be at least the ego length (the ego starts on the street)"
+            )
+
+
+@dataclass(frozen=True)
+class SimulationSpec:
+    #: SUMO step length [s]; chosen here: 0.1 s resolves a pedestrian step and
+    #: the jerk-limited LQR, and is the granularity of the paper's sensing delays.
+    step_length_s: float = 0.1
+    #: Episode time limit [s]; chosen here: crawling the street at 10 km/h takes
+    #: 35 s; a dozen yields of a few seconds each fit comfortably in 120 s.
+    time_limit_s: float = 120.0
+
+    def __post_init__(self) -> None:
+        if not 0.001 <= self.step_length_s <= 1.0:
+            raise ValueError("step_length_s must be in [0.001, 1] s")
+        if self.time_limit_s <= 0:
+            raise ValueError("time_limit_s must be positive")
+
+    @property
+    def max_steps(self) -> int:
+        return int(math.floor(self.time_limit_s / self.step_length_s + 1e-9))
+
+
+@dataclass(frozen=True)
+class ScenarioSpec:
+    name: str
+    parking: ParkingSpec
+    pedestrians: PedestrianSpec
+    description: str = ""
+    street: StreetGeometry = field(default_factory=StreetGeometry)
+    ego: EgoSpec = field(default_factory=EgoSpec)
+    simulation: SimulationSpec = field(default_factory=SimulationSpec)
+
+
+def scenario_names() -> tuple[str, ...]:
+    """Names of the shipped scenarios (``scenarios/*.toml``)."""
+    return tuple(sorted(p.stem for p in paths.scenarios_dir().glob("*.toml")))
+
+
+def load_scenario(name_or_path: str | Path) -> ScenarioSpec:
+    """A shipped scenario by name (``"sc2"``) or any scenario TOML by path.
+
+    Unknown names list the valid ones; malformed files name the bad key.
+    """
+    text = str(name_or_path)
+    if text.endswith(".toml") or "/" in text:
+        path = Path(text)
+        if not path.is_file():
+            raise ConfigError(f"{path}: scenario file not found")
+    else:
+        path = paths.scenarios_dir() / f"{text}.toml"
+        if not path.is_file():
+            raise UnknownNameError(
+                f"unknown scenario {text!r}; valid: {', '.join(scenario_names())}"
+            )
+    data = read_toml(path)
+    try:
+        return build(ScenarioSpec, data)
+    except ConfigError as exc:
+        raise ConfigError(f"{path.name}: {exc}") from None

@@ -1,0 +1,118 @@
+"""Building the street's ``.net.xml`` from the plain-XML sources with netconvert.
+
+The sources live in ``sumo_nets/`` (``street.nod.xml``, ``street.edg.xml``,
+``street.con.xml``). The crosswalk's position and width are scenario
+parameters, written into copies of the sources before netconvert runs. Built
+nets are cached by a hash of (sources, parameters, netconvert options, SUMO
+version) and written atomically, so parallel workers may build concurrently.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import subprocess
+import tempfile
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+from pedrisk_sumo import paths
+from pedrisk_sumo.scenario.street import StreetGeometry
+from pedrisk_sumo.sumo.binaries import binary, sumo_version
+
+SOURCES = ("street.nod.xml", "street.edg.xml", "street.con.xml")
+
+#: netconvert options: pedestrian walkingareas for the sidewalks and crossing,
+#: no U-turn connections, and no guessing of extra crossings or sidewalks.
+NETCONVERT_OPTIONS = (
+    "--no-turnarounds",
+    "--walkingareas",
+    "--crossings.guess",
+    "false",
+    "--sidewalks.guess",
+    "false",
+    "--no-warnings",
+    "--output.street-names",
+    "false",
+)
+
+
+class NetFileError(ValueError):
+    """A net file that cannot be used; the message names the file and the problem."""
+
+
+def check_net_file(path: Path) -> Path:
+    """``path`` if it is a readable SUMO net (a ``<net>`` XML file), else :class:`NetFileError`."""
+    path = Path(path)
+    root = None
+    try:
+        with open(path, "rb") as handle:
+            for _, element in ET.iterparse(handle, events=("start",)):
+                if root is None:
+                    root = element.tag
+                    if root != "net":
+                        raise NetFileError(f"{path}: not a SUMO net (root element <{root}>)")
+    except OSError as exc:
+        raise NetFileError(f"{path}: cannot read net file ({exc.strerror or exc})") from None
+    except ET.ParseError as exc:  # parsed to the end: SUMO crashes on truncated nets
+        raise NetFileError(f"{path}: malformed net file ({exc})") from None
+    if root is None:
+        raise NetFileError(f"{path}: empty net file")
+    return path
+
+
+def street_sources(street: StreetGeometry) -> dict[str, bytes]:
+    """The plain-XML sources with the scenario's crosswalk written in."""
+    src = paths.nets_dir()
+    nodes = ET.parse(src / "street.nod.xml")
+    ends = {n.get("id"): n for n in nodes.getroot().iter("node")}
+    ends["cw"].set("x", f"{street.crosswalk_s_m:.3f}")
+    if abs(float(ends["end"].get("x")) - float(ends["start"].get("x")) - street.length_m) > 1e-6:
+        raise ValueError("street.nod.xml does not match StreetGeometry.length_m")
+    conns = ET.parse(src / "street.con.xml")
+    for crossing in conns.getroot().iter("crossing"):
+        crossing.set("width", f"{street.crosswalk_width_m:.3f}")
+    return {
+        "street.nod.xml": ET.tostring(nodes.getroot(), encoding="utf-8"),
+        "street.edg.xml": (src / "street.edg.xml").read_bytes(),
+        "street.con.xml": ET.tostring(conns.getroot(), encoding="utf-8"),
+    }
+
+
+def netconvert(sources_dir: Path, output: Path) -> None:
+    """Run netconvert on the three sources in ``sources_dir``."""
+    cmd = [
+        binary("netconvert"),
+        "--node-files",
+        str(sources_dir / "street.nod.xml"),
+        "--edge-files",
+        str(sources_dir / "street.edg.xml"),
+        "--connection-files",
+        str(sources_dir / "street.con.xml"),
+        *NETCONVERT_OPTIONS,
+        "--output-file",
+        str(output),
+    ]
+    result = subprocess.run(cmd, capture_output=True, text=True)
+    if result.returncode != 0:
+        raise RuntimeError(f"netconvert failed: {result.stderr.strip() or result.stdout.strip()}")
+
+
+def street_net(street: StreetGeometry) -> Path:
+    """Path of the built net for this street geometry (built and cached on demand)."""
+    sources = street_sources(street)
+    digest = hashlib.sha256()
+    for name in SOURCES:
+        digest.update(name.encode() + b"\0" + sources[name] + b"\0")
+    digest.update(" ".join(NETCONVERT_OPTIONS).encode() + sumo_version().encode())
+    target = paths.cache_dir() / f"street-{digest.hexdigest()[:16]}.net.xml"
+    if target.is_file():
+        return target
+    with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
+        tmp_dir = Path(tmp)
+        for name, data in sources.items():
+            (tmp_dir / name).write_bytes(data)
+        built = tmp_dir / "street.net.xml"
+        netconvert(tmp_dir, built)
+        os.replace(built, target)  # atomic: concurrent builders write identical files
+    return target

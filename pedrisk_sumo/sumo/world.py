@@ -1,0 +1,324 @@
+"""The street in SUMO: lays out an episode, reads snapshots, applies decisions.
+
+Positions come from SUMO (``getPosition`` is the front-bumper centre,
+``getAngle`` navigational degrees); everything is placed by lane and lane
+position or through the travel lane's shape, never by plain-XML coordinates
+(netconvert may move the origin).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from pedrisk_sumo.core.geometry import Footprint, PathFrame
+from pedrisk_sumo.core.snapshot import (
+    CrosswalkView,
+    EgoView,
+    PedestrianView,
+    RoadView,
+    Snapshot,
+    VehicleView,
+)
+from pedrisk_sumo.scenario.generator import EpisodeLayout
+from pedrisk_sumo.scenario.pedestrians import PedestrianPosition
+from pedrisk_sumo.scenario.spec import ScenarioSpec
+from pedrisk_sumo.seeding import sumo_seed
+from pedrisk_sumo.sumo.net import check_net_file, street_net
+from pedrisk_sumo.sumo.session import SumoSession
+
+EGO_ID = "ego"
+EGO_TYPE, PARKED_TYPE, PED_TYPE = "pedrisk_ego", "pedrisk_parked", "pedrisk_ped"
+ROUTE_EDGES = ("s0", "s1")  #: the ego's route through the street
+TRAVEL_LANE, RIGHT_PARKING_LANE, LEFT_PARKING_LANE = 2, 1, 3
+#: SUMO speed mode 32: every safety check off, so setAcceleration is realised as commanded.
+SPEED_MODE_RAW = 32
+#: Limits given to SUMO's vehicle types [m/s^2]; far above anything commanded,
+#: so that SUMO never clips a commanded acceleration.
+_TYPE_ACCEL_LIMIT = 15.0
+
+
+#: SUMO names a junction's pedestrian crossings ":<junction>_c<index>".
+_CROSSING_EDGE = re.compile(r":.+_c[0-9]+")
+
+
+class SumoSetupError(RuntimeError):
+    """SUMO did not build the episode as laid out (e.g. a vehicle not inserted)."""
+
+
+def navigation_to_heading(angle_deg: float) -> float:
+    """SUMO's navigational angle (0 = north, clockwise) to radians ccw from +x."""
+    return math.radians(90.0 - angle_deg)
+
+
+def heading_to_navigation(heading: float) -> float:
+    return (90.0 - math.degrees(heading)) % 360.0
+
+
+def lane_chain(conn: Any, first_lane: str, edges: Sequence[str]) -> list[str]:
+    """Lane IDs from ``first_lane`` along ``edges``, internal junction lanes included."""
+    lanes = [first_lane]
+    for nxt in edges[1:]:
+        for link in conn.lane.getLinks(lanes[-1]):
+            to_lane, via = link[0], link[4]
+            if to_lane.rsplit("_", 1)[0] == nxt:
+                lanes += [via, to_lane] if via else [to_lane]
+                break
+        else:
+            raise SumoSetupError(f"no connection from lane {lanes[-1]} onto edge {nxt}")
+    return lanes
+
+
+def _polyline(conn: Any, lanes: Sequence[str]) -> tuple[tuple[float, float], ...]:
+    points: list[tuple[float, float]] = []
+    for lane in lanes:
+        for x, y in conn.lane.getShape(lane):
+            if not points or math.hypot(x - points[-1][0], y - points[-1][1]) > 1e-6:
+                points.append((float(x), float(y)))
+    return tuple(points)
+
+
+def crosswalks_on_path(conn: Any, path: PathFrame, half_width: float) -> tuple[CrosswalkView, ...]:
+    """The net's pedestrian crossings (``:<junction>_c<N>`` edges) that cut the path."""
+    found = []
+    for edge in conn.edge.getIDList():
+        lane = f"{edge}_0"
+        if not _CROSSING_EDGE.fullmatch(edge) or tuple(conn.lane.getAllowed(lane)) != (
+            "pedestrian",
+        ):
+            continue
+        (x0, y0), (x1, y1) = conn.lane.getShape(lane)[0], conn.lane.getShape(lane)[-1]
+        width = conn.lane.getWidth(lane)
+        dx, dy = x1 - x0, y1 - y0
+        norm = math.hypot(dx, dy) or 1.0
+        nx, ny = -dy / norm * width / 2, dx / norm * width / 2
+        polygon = ((x0 + nx, y0 + ny), (x1 + nx, y1 + ny), (x1 - nx, y1 - ny), (x0 - nx, y0 - ny))
+        projected = [path.project(x, y) for x, y in polygon]
+        ls = [lat for _, lat in projected]
+        if min(ls) > half_width or max(ls) < -half_width:
+            continue  # does not cross the ego's lane
+        ss = [s for s, _ in projected]
+        found.append(CrosswalkView(edge, min(ss), max(ss), polygon))
+    return tuple(sorted(found, key=lambda c: c.s_start))
+
+
+class SumoStreetWorld:
+    """One scenario's street in one :class:`SumoSession`; reset for every episode."""
+
+    def __init__(
+        self,
+        session: SumoSession,
+        spec: ScenarioSpec,
+        sumo_args: Sequence[str] = (),
+        net_file: Path | None = None,
+    ) -> None:
+        self._session = session
+        self._net_file = check_net_file(net_file) if net_file is not None else None
+        self._spec = spec
+        self._sumo_args = tuple(sumo_args)
+        self._conn: Any = None
+        self._road: RoadView | None = None
+        self._crosswalks: tuple[CrosswalkView, ...] = ()
+        self._last_ped_xy: dict[str, tuple[float, float]] = {}
+        self._vehicle_dims: dict[str, tuple[float, float]] = {}
+
+    @property
+    def conn(self) -> Any:
+        return self._conn
+
+    def sumo_command(self, seed: int) -> list[str]:
+        """The SUMO options of an episode (the binary excluded)."""
+        sim = self._spec.simulation
+        return [
+            "--net-file",
+            str(self._net_file or street_net(self._spec.street)),
+            "--step-length",
+            repr(sim.step_length_s),
+            "--seed",
+            str(sumo_seed(seed)),
+            "--begin",
+            "0",
+            "--no-step-log",
+            "true",
+            "--no-warnings",
+            "true",
+            "--collision.action",
+            "none",  # pedestrian collisions are computed by the project
+            "--time-to-teleport",
+            "-1",  # never teleport a waiting ego
+            *self._sumo_args,
+        ]
+
+    # -- episode set-up ---------------------------------------------------
+    def reset(self, layout: EpisodeLayout) -> Snapshot:
+        """Load SUMO and lay out the episode; returns the first snapshot."""
+        conn = self._conn = self._session.load(self.sumo_command(layout.seed))
+        self._last_ped_xy, self._vehicle_dims = {}, {}
+        spec = self._spec
+        self._define_types(conn)
+        first = f"{ROUTE_EDGES[0]}_{TRAVEL_LANE}"
+        path = PathFrame(_polyline(conn, lane_chain(conn, first, ROUTE_EDGES)))
+        self._road = self._road_view(conn, path)
+        self._crosswalks = crosswalks_on_path(conn, path, 0.5 * self._road.lane_width)
+        conn.route.add("ego_route", list(ROUTE_EDGES))
+        # Step 1: parked cars are inserted; step 2: they park, the ego and pedestrians enter.
+        for car in layout.parked:
+            self._add_parked(conn, car.id, car.side, car.s_front, path)
+        conn.simulationStep()
+        ego = spec.ego
+        conn.vehicle.add(
+            EGO_ID,
+            "ego_route",
+            typeID=EGO_TYPE,
+            depart="now",
+            departLane=str(TRAVEL_LANE),
+            departPos=repr(ego.start_s_m),
+            departSpeed=repr(ego.start_speed_mps),
+        )
+        for plan in layout.pedestrians:
+            x, y = path.point(plan.s, plan.l)
+            edge, pos, _ = conn.simulation.convertRoad(x, y, False, "pedestrian")
+            conn.person.add(plan.id, edge, pos, typeID=PED_TYPE)
+            conn.person.appendWaitingStage(plan.id, 1.0e6)
+        conn.simulationStep()
+        conn.vehicle.setSpeedMode(EGO_ID, SPEED_MODE_RAW)
+        conn.vehicle.setLaneChangeMode(EGO_ID, 0)
+        parked_now = [
+            v for v in conn.vehicle.getIDList() if v != EGO_ID and conn.vehicle.isStopped(v)
+        ]
+        if len(parked_now) != len(layout.parked) or EGO_ID not in conn.vehicle.getIDList():
+            raise SumoSetupError(
+                f"SUMO parked {len(parked_now)} of {len(layout.parked)} cars"
+                f"{'' if EGO_ID in conn.vehicle.getIDList() else ' and did not insert the ego'}"
+            )
+        return self.snapshot()
+
+    def _define_types(self, conn: Any) -> None:
+        ego, parking, peds = self._spec.ego, self._spec.parking, self._spec.pedestrians
+        for type_id, vclass, length, width, min_gap in (
+            (EGO_TYPE, "passenger", ego.length_m, ego.width_m, 0.0),
+            # A small minGap: parked cars closer than length + minGap are silently not inserted.
+            (PARKED_TYPE, "custom1", parking.car_length_m, parking.car_width_m, 0.05),
+        ):
+            conn.vehicletype.copy("DEFAULT_VEHTYPE", type_id)
+            conn.vehicletype.setVehicleClass(type_id, vclass)
+            conn.vehicletype.setLength(type_id, length)
+            conn.vehicletype.setWidth(type_id, width)
+            conn.vehicletype.setMinGap(type_id, min_gap)
+            conn.vehicletype.setAccel(type_id, _TYPE_ACCEL_LIMIT)
+            conn.vehicletype.setDecel(type_id, _TYPE_ACCEL_LIMIT)
+            conn.vehicletype.setEmergencyDecel(type_id, _TYPE_ACCEL_LIMIT)
+            conn.vehicletype.setImperfection(type_id, 0.0)
+        conn.vehicletype.copy("DEFAULT_PEDTYPE", PED_TYPE)
+        conn.vehicletype.setLength(PED_TYPE, 2 * peds.radius_m)
+        conn.vehicletype.setWidth(PED_TYPE, 2 * peds.radius_m)
+
+    def _add_parked(self, conn: Any, vid: str, side: int, s_front: float, path: PathFrame) -> None:
+        x, y = path.point(s_front, side * self._spec.street.parking_lane_l_m)
+        edge, pos, lane = conn.simulation.convertRoad(x, y, False, "custom1")
+        route = f"route_{vid}"
+        conn.route.add(route, [edge])
+        conn.vehicle.add(
+            vid,
+            route,
+            typeID=PARKED_TYPE,
+            depart="now",
+            departLane=str(lane),
+            departPos=repr(pos),
+            departSpeed="0",
+        )
+        # A plain stop on the parking lane (custom1 only, so it blocks nobody).
+        # Not SUMO's parking flag: SUMO reports a parking vehicle's position
+        # several metres beside its lane, which would put it on the sidewalk.
+        conn.vehicle.setStop(vid, edge, pos=pos, laneIndex=lane, duration=1.0e7, flags=0)
+
+    def _road_view(self, conn: Any, path: PathFrame) -> RoadView:
+        lanes = range(conn.edge.getLaneNumber(ROUTE_EDGES[0]))
+        widths = {i: conn.lane.getWidth(f"{ROUTE_EDGES[0]}_{i}") for i in lanes}
+        vehicle_lanes = [
+            i
+            for i in lanes
+            if tuple(conn.lane.getAllowed(f"{ROUTE_EDGES[0]}_{i}")) != ("pedestrian",)
+        ]
+        half = 0.5 * widths[TRAVEL_LANE]
+        right = -(half + sum(widths[i] for i in vehicle_lanes if i < TRAVEL_LANE))
+        left = half + sum(widths[i] for i in vehicle_lanes if i > TRAVEL_LANE)
+        return RoadView(
+            path=path,
+            lane_width=widths[TRAVEL_LANE],
+            kerb_offsets=(right, left),
+            speed_limit=conn.lane.getMaxSpeed(f"{ROUTE_EDGES[0]}_{TRAVEL_LANE}"),
+            end_s=path.length,
+        )
+
+    # -- the loop ------------------------------------------------------------
+    def snapshot(self) -> Snapshot:
+        """The world now, as plain frozen data."""
+        conn, road = self._conn, self._road
+        dt = self._spec.simulation.step_length_s
+        vehicles = []
+        ego_view = None
+        for vid in conn.vehicle.getIDList():
+            x, y = conn.vehicle.getPosition(vid)
+            heading = navigation_to_heading(conn.vehicle.getAngle(vid))
+            if vid not in self._vehicle_dims:
+                self._vehicle_dims[vid] = (conn.vehicle.getLength(vid), conn.vehicle.getWidth(vid))
+            length, width = self._vehicle_dims[vid]
+            footprint = Footprint.from_front(x, y, heading, length, width)
+            speed = conn.vehicle.getSpeed(vid)
+            if vid == EGO_ID:
+                s, _ = road.path.project(x, y)
+                ego_view = EgoView(vid, footprint, s, speed, conn.vehicle.getAcceleration(vid))
+            else:
+                vehicles.append(VehicleView(vid, footprint, speed, conn.vehicle.isStopped(vid)))
+        if ego_view is None:
+            raise SumoSetupError("the ego is not in the simulation")
+        pedestrians = []
+        radius = self._spec.pedestrians.radius_m
+        for pid in conn.person.getIDList():
+            x, y = conn.person.getPosition(pid)
+            last = self._last_ped_xy.get(pid, (x, y))
+            self._last_ped_xy[pid] = (x, y)
+            pedestrians.append(
+                PedestrianView(pid, x, y, (x - last[0]) / dt, (y - last[1]) / dt, radius)
+            )
+        return Snapshot(
+            time=conn.simulation.getTime(),
+            step_length=dt,
+            ego=ego_view,
+            vehicles=tuple(vehicles),
+            pedestrians=tuple(pedestrians),
+            road=road,
+            crosswalks=self._crosswalks,
+        )
+
+    def apply(self, acceleration: float) -> None:
+        """Command the ego's acceleration for the next step."""
+        self._conn.vehicle.setAcceleration(
+            EGO_ID, acceleration, self._spec.simulation.step_length_s
+        )
+
+    def move_pedestrians(self, positions: Sequence[PedestrianPosition]) -> None:
+        """Place every pedestrian (moveToXY, keepRoute=2), every step.
+
+        Every person is moved every step, standing ones included: SUMO turns a
+        moved person's stage into a short walk that ends (and removes the
+        person) unless it is moved again.
+        """
+        path = self._road.path
+        move = self._conn.person.moveToXY
+        for p in positions:
+            x, y = path.point(p.s, p.l)
+            move(p.id, "", x, y, keepRoute=2)
+
+    def step(self) -> Snapshot | None:
+        """Advance SUMO one step; None once the ego has left the street (arrived)."""
+        self._conn.simulationStep()
+        if EGO_ID not in self._conn.vehicle.getIDList():
+            if EGO_ID in self._conn.simulation.getArrivedIDList():
+                return None
+            raise SumoSetupError("the ego disappeared from the simulation without arriving")
+        return self.snapshot()

@@ -1,0 +1,43 @@
+import pytest
+
+from pedrisk_sumo.scenario.generator import MIDBLOCK, SIDEWALK, PedestrianPlan
+from pedrisk_sumo.scenario.pedestrians import PedestrianCrowd
+from pedrisk_sumo.scenario.street import StreetGeometry
+
+STREET = StreetGeometry()
+CROSSER = PedestrianPlan("p", MIDBLOCK, 50.0, -3.0, 1.5, 2.0, 5.0, 0)
+WALKER = PedestrianPlan("w", SIDEWALK, 95.0, 5.5, 1.0, float("inf"), 5.5, 1)
+
+
+def test_crosser_waits_until_time_to_arrival_below_threshold():
+    crowd = PedestrianCrowd((CROSSER,), STREET, 0.5)
+    crowd.advance(0.0, 0.1, ego_front_s=30.0, ego_speed=8.0)  # TTA 2.5 s > 2 s
+    assert crowd.positions()[0].l == -3.0 and crowd.start_times == [None]
+    crowd.advance(0.1, 0.1, ego_front_s=34.5, ego_speed=8.0)  # TTA 1.94 s
+    assert crowd.start_times == [0.1]
+    assert crowd.positions()[0].l == pytest.approx(-3.0 + 0.15)
+
+
+def test_crosser_walks_at_its_speed_and_stops_on_the_far_sidewalk():
+    crowd = PedestrianCrowd((CROSSER,), STREET, 0.5)
+    crowd.advance(0.0, 0.1, 45.0, 5.0)
+    for k in range(1, 100):
+        crowd.advance(0.1 * k, 0.1, 45.0, 0.0)  # once started, it keeps going
+    assert crowd.positions()[0].l == pytest.approx(5.0)
+
+
+def test_stopped_ego_counts_as_approaching_at_walking_pace():
+    crowd = PedestrianCrowd((CROSSER,), STREET, 0.5)
+    crowd.advance(0.0, 0.1, ego_front_s=48.5, ego_speed=0.0)  # 1.5 m / 0.5 m/s = 3 s > 2 s
+    assert crowd.start_times == [None]
+    crowd.advance(0.1, 0.1, ego_front_s=49.1, ego_speed=0.0)  # 0.9 m -> 1.8 s
+    assert crowd.start_times == [0.1]
+
+
+def test_passed_crossers_never_start_and_walkers_stop_at_the_end():
+    crowd = PedestrianCrowd((CROSSER, WALKER), STREET, 0.5)
+    for k in range(100):
+        crowd.advance(0.1 * k, 0.1, ego_front_s=51.0, ego_speed=8.0)
+    crosser, walker = crowd.positions()
+    assert crosser.l == -3.0
+    assert walker.s == pytest.approx(96.0) and walker.l == 5.5

@@ -1,0 +1,107 @@
+"""The street net that netconvert builds from sumo_nets/ matches the paper's road."""
+
+import re
+import xml.etree.ElementTree as ET
+
+import pytest
+import sumolib
+
+from pedrisk_sumo.scenario.street import StreetGeometry
+from pedrisk_sumo.sumo.net import (
+    NetFileError,
+    check_net_file,
+    netconvert,
+    street_net,
+    street_sources,
+)
+
+
+@pytest.fixture(scope="module")
+def net():
+    return sumolib.net.readNet(
+        str(street_net(StreetGeometry())), withInternal=True, withPedestrianConnections=True
+    )
+
+
+def test_length_is_96_m(net):
+    length = sum(net.getEdge(e).getLane(2).getLength() for e in ("s0", "s1"))
+    length += 4.0  # the crosswalk junction's internal lane
+    assert length == pytest.approx(96.0, abs=1e-6)
+    xs = [x for e in ("s0", "s1") for x, _ in net.getEdge(e).getLane(2).getShape()]
+    assert max(xs) - min(xs) == pytest.approx(96.0)
+
+
+def test_three_3m_lanes_between_sidewalks(net):
+    for edge_id in ("s0", "s1"):
+        lanes = net.getEdge(edge_id).getLanes()
+        assert [round(ln.getWidth(), 6) for ln in lanes] == [2.0, 3.0, 3.0, 3.0]
+        assert lanes[0].allows("pedestrian") and not lanes[0].allows("passenger")
+        assert lanes[2].allows("passenger") and not lanes[1].allows("passenger")
+        assert not lanes[3].allows("passenger") and lanes[1].allows("custom1")
+    for edge_id in ("n0", "n1"):  # the north sidewalk, as a reverse pedestrian edge
+        (lane,) = net.getEdge(edge_id).getLanes()
+        assert lane.allows("pedestrian") and lane.getWidth() == pytest.approx(2.0)
+    # both sidewalks lie outside the three vehicle lanes
+    y_travel = net.getEdge("s0").getLane(2).getShape()[0][1]
+    y_south = net.getEdge("s0").getLane(0).getShape()[0][1]
+    y_north = net.getEdge("n0").getLane(0).getShape()[0][1]
+    assert y_south == pytest.approx(y_travel - 5.5) and y_north == pytest.approx(y_travel + 5.5)
+
+
+def test_a_priority_crossing_over_all_three_lanes(net):
+    crossings = [e for e in net.getEdges(withInternal=True) if e.getFunction() == "crossing"]
+    assert len(crossings) == 1
+    lane = crossings[0].getLane(0)
+    assert lane.getWidth() == pytest.approx(4.0)
+    assert lane.getLength() == pytest.approx(9.0)  # three 3 m lanes
+    (x0, _), (x1, _) = lane.getShape()[0], lane.getShape()[-1]
+    assert x0 == pytest.approx(64.0) and x1 == pytest.approx(64.0)
+    root = ET.parse(street_net(StreetGeometry())).getroot()
+    junction = next(j for j in root.iter("junction") if j.get("id") == "cw")
+    assert junction is not None
+    assert any(
+        c.get("priority") == "true"
+        for c in ET.fromstring(street_sources(StreetGeometry())["street.con.xml"]).iter("crossing")
+    )
+    walkingareas = [
+        e
+        for e in net.getEdges(withInternal=True)
+        if e.getFunction() == "walkingarea" and e.getID().startswith(":cw")
+    ]
+    assert len(walkingareas) == 2  # one on each side of the crossing
+
+
+def test_the_ego_lane_is_connected_across_the_crosswalk(net):
+    conns = net.getEdge("s0").getLane(2).getOutgoing()
+    assert [c.getToLane().getID() for c in conns] == ["s1_2"]
+
+
+def test_crosswalk_position_is_a_parameter():
+    street = StreetGeometry(crosswalk_s_m=40.0, crosswalk_width_m=3.0)
+    net = sumolib.net.readNet(str(street_net(street)), withInternal=True)
+    (crossing,) = [e for e in net.getEdges(withInternal=True) if e.getFunction() == "crossing"]
+    assert crossing.getLane(0).getShape()[0][0] == pytest.approx(40.0)
+    assert crossing.getLane(0).getWidth() == pytest.approx(3.0)
+    assert street_net(street) != street_net(StreetGeometry())
+
+
+def _strip_header(text: str) -> str:
+    return re.sub(r"<!--.*?-->", "", text, flags=re.S)
+
+
+def test_regenerating_gives_the_same_network(tmp_path):
+    cached = street_net(StreetGeometry()).read_text()
+    for name, data in street_sources(StreetGeometry()).items():
+        (tmp_path / name).write_bytes(data)
+    netconvert(tmp_path, tmp_path / "again.net.xml")
+    assert _strip_header((tmp_path / "again.net.xml").read_text()) == _strip_header(cached)
+
+
+def test_check_net_file(tmp_path):
+    bad = tmp_path / "bad.net.xml"
+    bad.write_text("<routes/>")
+    with pytest.raises(NetFileError, match="not a SUMO net"):
+        check_net_file(bad)
+    with pytest.raises(NetFileError, match="cannot read"):
+        check_net_file(tmp_path / "missing.net.xml")
+    assert check_net_file(street_net(StreetGeometry())).is_file()

@@ -1,0 +1,109 @@
+"""The SUMO adapter on real SUMO: physics, layout, collisions, determinism."""
+
+import dataclasses
+
+import pytest
+
+from pedrisk_sumo.controllers import CruiseController, Decision
+from pedrisk_sumo.core.record import COLLISION, FINISHED
+from pedrisk_sumo.episode import EpisodeError, drive, run_episode
+from pedrisk_sumo.scenario.generator import MIDBLOCK, SIDEWALK, PedestrianPlan, generate
+from pedrisk_sumo.scenario.spec import load_scenario
+from pedrisk_sumo.sumo.session import SumoSession
+from pedrisk_sumo.sumo.world import SumoStreetWorld
+
+SC3 = load_scenario("sc3")
+
+
+@pytest.mark.parametrize("backend", ["libsumo", "traci"])
+@pytest.mark.parametrize("accel", [-3.0, 1.5])
+def test_one_step_realises_a_times_dt(backend, accel):
+    with SumoSession(backend) as session:
+        world = SumoStreetWorld(session, SC3)
+        snap = world.reset(generate(SC3, 3))
+        world.apply(accel)
+        world.move_pedestrians([])
+        nxt = world.step()
+        dv = nxt.ego.speed - snap.ego.speed
+        assert dv == pytest.approx(accel * SC3.simulation.step_length_s, abs=1e-9)
+        assert nxt.ego.acceleration == pytest.approx(accel, abs=1e-9)
+
+
+def test_parked_cars_are_sumo_vehicles_where_the_layout_put_them(libsumo_session):
+    world = SumoStreetWorld(libsumo_session, SC3)
+    layout = generate(SC3, 5)
+    snap = world.reset(layout)
+    by_id = {v.id: v for v in snap.vehicles}
+    assert len(by_id) == len(layout.parked) == 26
+    path = snap.road.path
+    for car in layout.parked:
+        view = by_id[car.id]
+        assert view.parked and view.speed == 0.0
+        s, lat = path.project(*view.footprint.front)
+        assert s == pytest.approx(car.s_front, abs=1e-6)
+        assert lat == pytest.approx(car.side * 3.0, abs=1e-6)
+        assert (view.footprint.length, view.footprint.width) == (4.5, 1.8)
+    assert snap.ego.s == pytest.approx(SC3.ego.start_s_m)
+    assert snap.road.kerb_offsets == pytest.approx((-4.5, 4.5))
+    assert snap.road.speed_limit == pytest.approx(30 / 3.6, abs=0.005)  # netconvert writes 8.33
+    (cw,) = snap.crosswalks
+    assert (cw.s_start, cw.s_end) == pytest.approx((62.0, 66.0))
+    assert {p.id for p in snap.pedestrians} == {p.id for p in layout.pedestrians}
+
+
+def _layout_with(spec, *plans):
+    return dataclasses.replace(generate(spec, 0), parked=(), pedestrians=tuple(plans))
+
+
+def test_a_pedestrian_in_front_of_a_cruising_ego_is_hit(libsumo_session):
+    standing = PedestrianPlan("in_lane", MIDBLOCK, 40.0, 0.3, 1.5, 0.0, 0.3, 0)  # never moves
+    layout = _layout_with(SC3, standing)
+    result = drive(SumoStreetWorld(libsumo_session, SC3), layout, SC3, CruiseController(), "cruise")
+    assert result.outcome == COLLISION and result.collided_with == "in_lane"
+    # the ego's front reaches s = 40 - radius - (0.3 lateral is inside the 0.9 half width)
+    assert result.steps[-1].s == pytest.approx(40.0 - 0.25, abs=8.4 * 0.1)
+
+
+def test_a_pedestrian_on_the_sidewalk_is_not_hit(libsumo_session):
+    walker = PedestrianPlan("kerb", SIDEWALK, 40.0, -5.0, 0.0 + 1.0, float("inf"), -5.0, 0)
+    layout = _layout_with(SC3, walker)
+    result = drive(SumoStreetWorld(libsumo_session, SC3), layout, SC3, CruiseController(), "cruise")
+    assert result.outcome == FINISHED and result.collided_with is None
+    assert min(s.min_ped_gap for s in result.steps) == pytest.approx(5.0 - 0.9 - 0.25, abs=1e-6)
+
+
+def test_same_seed_twice_gives_an_identical_record(libsumo_session):
+    a = run_episode("sc2", "cruise", 11, session=libsumo_session)
+    b = run_episode("sc2", "cruise", 11, session=libsumo_session)
+    assert a == b and len(a.steps) > 5
+
+
+class _Brake:
+    """Brakes to a stop after 1 s, so episodes run long enough to compare."""
+
+    def reset(self):
+        self.k = 0
+
+    def act(self, snap):
+        self.k += 1
+        return Decision(-2.0 if self.k > 10 else 0.0, "brake")
+
+
+def test_libsumo_and_traci_give_the_same_record():
+    with SumoSession("traci") as session:
+        over_socket = run_episode("sc1", _Brake(), 4, session=session)
+    in_process = run_episode("sc1", _Brake(), 4)
+    assert over_socket == in_process
+    assert over_socket.steps[-1].speed == 0.0
+
+
+def test_a_sumo_error_names_the_seed(libsumo_session):
+    class Broken:
+        def reset(self):
+            pass
+
+        def act(self, snap):
+            libsumo_session.conn.vehicle.setAcceleration("no-such-vehicle", 1.0, 0.1)
+
+    with pytest.raises(EpisodeError, match=r"seed 77\b"):
+        run_episode("sc1", Broken(), 77, session=libsumo_session)

@@ -1,0 +1,69 @@
+"""scripts/run_sumo.py: runs, prints the metrics; bad input is one line and exit 2."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+SCRIPT = Path(__file__).resolve().parents[1] / "scripts" / "run_sumo.py"
+
+
+def run(*args, cwd=None):
+    return subprocess.run(
+        [sys.executable, str(SCRIPT), *args], capture_output=True, text=True, cwd=cwd
+    )
+
+
+def test_runs_and_prints_the_metrics(tmp_path):
+    out = run(
+        "--scenario",
+        "sc1",
+        "--episodes",
+        "2",
+        "--controllers",
+        "cruise",
+        "--seed",
+        "0",
+        cwd=tmp_path,
+    )
+    assert out.returncode == 0, out.stderr
+    assert "sc1 cruise episode 1 seed" in out.stdout
+    for metric in ("mt1", "mt2", "mt3", "mt4"):
+        assert metric in out.stdout
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--scenario", "sc9"], "unknown scenario 'sc9'; valid: sc1, sc2, sc3"),
+        (
+            ["--scenario", "sc1", "--controllers", "nope"],
+            "unknown controller 'nope'; valid: cruise",
+        ),
+        (["--scenario", "sc1", "--episodes", "0"], "--episodes: must be at least 1"),
+        (["--scenario", "sc1", "--episodes", "-4"], "--episodes: must be at least 1"),
+        (["--scenario", "sc1", "--seed", "-1"], "--seed: must be non-negative"),
+        (["--scenario", "sc1", "--net", "/no/such.net.xml"], "cannot read net file"),
+        (["--scenario", "sc1", "--frobnicate"], "unrecognized arguments: --frobnicate"),
+    ],
+)
+def test_bad_input_is_one_line_and_exit_2(args, message):
+    out = run(*args)
+    assert out.returncode == 2
+    assert out.stderr.count("\n") == 1 and "Traceback" not in out.stderr
+    assert message in out.stderr
+
+
+def test_malformed_scenario_and_net_files(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text(
+        'name = "x"\n[parking]\ncount = [1, 2]\ncolor = 3\n[pedestrians]\ncount = [1, 1]\n'
+        "kinds = { crosswalk = 1.0, midblock = 0.0, sidewalk = 0.0 }\n"
+    )
+    out = run("--scenario", str(bad))
+    assert out.returncode == 2 and "parking.color: unknown key" in out.stderr
+    net = tmp_path / "broken.net.xml"
+    net.write_text("<net><edge")
+    out = run("--scenario", "sc1", "--net", str(net))
+    assert out.returncode == 2 and "malformed net file" in out.stderr
