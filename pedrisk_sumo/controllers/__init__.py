@@ -12,12 +12,25 @@ from pedrisk_sumo.controllers.base import (
     make_controller,
     register,
 )
+from pedrisk_sumo.controllers.config import ControllerConfig, load_controller_config
 from pedrisk_sumo.controllers.cruise import CruiseController
+from pedrisk_sumo.controllers.occlusion_aware import OcclusionAwareController
 
-register("cruise", CruiseController)
+register("cruise", lambda config=None: CruiseController())
+register("proposed", lambda config=None: OcclusionAwareController("proposed", config))
+register("b1", lambda config=None: OcclusionAwareController("b1", config))
+register("b2", lambda config=None: OcclusionAwareController("b2", config))
+register("b3", lambda config=None: OcclusionAwareController("b3", config))
+register(
+    "oracle",
+    lambda config=None: OcclusionAwareController("proposed", config, full_observability=True),
+)
 
 __all__ = [
     "Controller",
+    "ControllerConfig",
+    "OcclusionAwareController",
+    "load_controller_config",
     "CruiseController",
     "Decision",
     "UnknownNameError",

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Any, Protocol
 
 from pedrisk_sumo.config import UnknownNameError
 from pedrisk_sumo.core.snapshot import Snapshot
@@ -31,11 +31,13 @@ class Controller(Protocol):
         """Decide the ego's acceleration for this step."""
 
 
-_REGISTRY: dict[str, Callable[[], Controller]] = {}
+#: A factory takes the controllers' configuration (None: the defaults).
+Factory = Callable[[Any], Controller]
+_REGISTRY: dict[str, Factory] = {}
 
 
-def register(name: str, factory: Callable[[], Controller]) -> None:
-    """Make ``factory`` available as ``make_controller(name)``."""
+def register(name: str, factory: Factory) -> None:
+    """Make ``factory`` available as ``make_controller(name, config)``."""
     if name in _REGISTRY:
         raise ValueError(f"controller {name!r} is already registered")
     _REGISTRY[name] = factory
@@ -46,17 +48,19 @@ def controller_names() -> tuple[str, ...]:
     return tuple(sorted(_REGISTRY))
 
 
-def make_controller(name: str) -> Controller:
-    """A new controller by name; unknown names list the valid ones."""
+def make_controller(name: str, config: Any = None) -> Controller:
+    """A new controller by name, with a
+    :class:`~pedrisk_sumo.controllers.config.ControllerConfig` (None: defaults);
+    unknown names list the valid ones."""
     try:
         factory = _REGISTRY[name]
     except KeyError:
         raise UnknownNameError(
             f"unknown controller {name!r}; valid: {', '.join(controller_names())}"
         ) from None
-    return factory()
+    return factory(config)
 
 
-def registry() -> Mapping[str, Callable[[], Controller]]:
+def registry() -> Mapping[str, Factory]:
     """A read-only view of the registry."""
     return dict(_REGISTRY)

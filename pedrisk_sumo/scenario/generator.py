@@ -182,7 +182,7 @@ def _pedestrians(
                 )
             )
         else:
-            s = u * street.length_m
+            s = 1.0 + u * (street.length_m - 2.0)  # off the dead-end walkingareas
             direction = 1 if v < 0.5 else -1
             l_walk = side * street.sidewalk_l_m
             plans.append(

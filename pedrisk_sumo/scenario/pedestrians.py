@@ -12,6 +12,14 @@ from dataclasses import dataclass
 from pedrisk_sumo.scenario.generator import PedestrianPlan
 from pedrisk_sumo.scenario.street import StreetGeometry
 
+#: Crossers keep this clearance from the side of an ego beside them [m]; chosen here.
+SIDE_CLEARANCE_M = 0.3
+
+#: Sidewalk walkers stop this far from the street's ends [m]; chosen here:
+#: SUMO 1.28 crashes when a moved person is mapped onto the dead-end
+#: walkingarea at a street end.
+WALK_END_MARGIN_M = 1.0
+
 
 @dataclass(frozen=True)
 class PedestrianPosition:
@@ -24,8 +32,13 @@ class PedestrianCrowd:
     """The pedestrians of one episode, advanced step by step."""
 
     def __init__(
-        self, plans: tuple[PedestrianPlan, ...], street: StreetGeometry, min_ego_speed: float
+        self,
+        plans: tuple[PedestrianPlan, ...],
+        street: StreetGeometry,
+        min_ego_speed: float,
+        radius: float = 0.25,
     ) -> None:
+        self._radius = radius
         self._plans = plans
         self._street = street
         self._min_ego_speed = min_ego_speed
@@ -41,9 +54,24 @@ class PedestrianCrowd:
             for p, s, l in zip(self._plans, self._s, self._l, strict=True)  # noqa: E741
         )
 
-    def advance(self, time: float, dt: float, ego_front_s: float, ego_speed: float) -> None:
-        """Trigger crossers on the ego's time to arrival, then move everyone by dt."""
+    def advance(
+        self,
+        time: float,
+        dt: float,
+        ego_front_s: float,
+        ego_speed: float,
+        ego_length: float = 0.0,
+        ego_half_width: float = 0.0,
+    ) -> None:
+        """Trigger crossers on the ego's time to arrival, then move everyone by dt.
+
+        A crosser does not walk into the side of the ego: while the ego's body
+        spans its crossing line, it does not step closer than
+        ``SIDE_CLEARANCE_M`` to the ego's side (a pedestrian ahead of the ego's
+        front keeps walking: that is the emergence the ego must handle).
+        """
         approach = max(ego_speed, self._min_ego_speed)
+        ego_rear_s = ego_front_s - ego_length
         for i, plan in enumerate(self._plans):
             if plan.crosses and not self._started[i]:
                 ahead = plan.s - ego_front_s
@@ -53,11 +81,23 @@ class PedestrianCrowd:
             if plan.crosses and self._started[i]:
                 remaining = plan.target_l - self._l[i]
                 step = plan.speed * dt
-                self._l[i] = (
+                new_l = (
                     plan.target_l
                     if abs(remaining) <= step
-                    else (self._l[i] + math.copysign(step, remaining))
+                    else self._l[i] + math.copysign(step, remaining)
                 )
+                beside = ego_rear_s - self._radius <= plan.s <= ego_front_s + self._radius
+                keep_out = ego_half_width + self._radius + SIDE_CLEARANCE_M
+                if beside and abs(new_l) < keep_out and abs(new_l) < abs(self._l[i]):
+                    # approaching the side of the ego: walk up to the clearance, no further
+                    new_l = (
+                        math.copysign(keep_out, self._l[i])
+                        if abs(self._l[i]) > keep_out
+                        else self._l[i]
+                    )
+                self._l[i] = new_l
             elif not plan.crosses:
                 s = self._s[i] + plan.direction * plan.speed * dt
-                self._s[i] = min(max(s, 0.0), self._street.length_m)
+                self._s[i] = min(
+                    max(s, WALK_END_MARGIN_M), self._street.length_m - WALK_END_MARGIN_M
+                )

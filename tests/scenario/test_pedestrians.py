@@ -40,4 +40,4 @@ def test_passed_crossers_never_start_and_walkers_stop_at_the_end():
         crowd.advance(0.1 * k, 0.1, ego_front_s=51.0, ego_speed=8.0)
     crosser, walker = crowd.positions()
     assert crosser.l == -3.0
-    assert walker.s == pytest.approx(96.0) and walker.l == 5.5
+    assert walker.s == pytest.approx(95.0) and walker.l == 5.5  # 1 m from the end

@@ -1,0 +1,84 @@
+"""The controllers' configuration: one strict, documented set of frozen dataclasses.
+
+Defaults live here, each with its unit and source; a TOML file (same layout:
+``[sensor]``, ``[estimator]``, ``[estimator.weights]``, ``[zones]``, ``[fsm]``,
+``[lqr]``, ``[yielding]``, ``[baselines]``) overrides any subset, strictly:
+``load_controller_config(path)``. ``docs/controller.md`` lists every value.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from pedrisk_sumo.config import ConfigError, build, read_toml
+from pedrisk_sumo.core.estimator import EstimatorParams
+from pedrisk_sumo.core.lqr import LqrParams
+from pedrisk_sumo.core.perception import SensorParams
+from pedrisk_sumo.core.yielding import YieldParams
+from pedrisk_sumo.core.zones import ZoneParams
+
+
+@dataclass(frozen=True)
+class FsmParams:
+    #: Steady-drive speed factor; chosen here: 2/3 of the limit (20 km/h, the speed B2 drives everywhere).
+    alpha1: float = 2.0 / 3.0
+    #: Cautious-drive speed factor; chosen here: 1/3 of the limit (10 km/h, B3's speed near crosswalks).
+    alpha2: float = 1.0 / 3.0
+    #: Risk thresholds in the danger zone; chosen here, low: "even a small risk
+    #: of emergence in the danger zone should be treated with utmost care" (sec. III-C).
+    danger_l_steady: float = 0.15
+    danger_l_cautious: float = 0.35
+    #: Risk thresholds in the discomfort zone; chosen here, higher (sec. III-C).
+    discomfort_l_steady: float = 0.3
+    discomfort_l_cautious: float = 0.6
+    #: Resolution of the look-ahead scan of Algorithm 1 [m]; chosen here.
+    delta_d_m: float = 0.5
+
+    def __post_init__(self) -> None:
+        if not 0 < self.alpha2 <= self.alpha1 <= 1:
+            raise ValueError("need 0 < alpha2 <= alpha1 <= 1")
+        for lo, hi in (
+            (self.danger_l_steady, self.danger_l_cautious),
+            (self.discomfort_l_steady, self.discomfort_l_cautious),
+        ):
+            if not 0 <= lo <= hi <= 1:
+                raise ValueError("thresholds need 0 <= l_steady <= l_cautious <= 1 in each zone")
+        if self.delta_d_m <= 0:
+            raise ValueError("delta_d_m must be positive")
+
+
+@dataclass(frozen=True)
+class BaselineParams:
+    #: B2's speed as a fraction of the limit: two thirds, 20 km/h (paper sec. IV).
+    b2_fraction: float = 2.0 / 3.0
+    #: B3's speed near a crosswalk as a fraction of the limit: one third, 10 km/h (paper sec. IV).
+    b3_fraction: float = 1.0 / 3.0
+    #: B3 slows when a crosswalk is closer than this [m]; chosen here: about
+    #: d_stop,comfort at 30 km/h (29 m), so it can slow comfortably in time.
+    b3_crosswalk_distance_m: float = 30.0
+
+
+@dataclass(frozen=True)
+class ControllerConfig:
+    sensor: SensorParams = field(default_factory=SensorParams)
+    estimator: EstimatorParams = field(default_factory=EstimatorParams)
+    zones: ZoneParams = field(default_factory=ZoneParams)
+    fsm: FsmParams = field(default_factory=FsmParams)
+    lqr: LqrParams = field(default_factory=LqrParams)
+    yielding: YieldParams = field(default_factory=YieldParams)
+    baselines: BaselineParams = field(default_factory=BaselineParams)
+
+    def __post_init__(self) -> None:
+        if self.yielding.a_yield_mps2 >= self.zones.a_max_mps2:
+            raise ValueError("yielding.a_yield_mps2 must be below a_max = mu_road * g")
+
+
+def load_controller_config(path: str | Path) -> ControllerConfig:
+    """Defaults overridden by a TOML file; unknown keys are errors naming them."""
+    path = Path(path)
+    data = read_toml(path)
+    try:
+        return build(ControllerConfig, data)
+    except ConfigError as exc:
+        raise ConfigError(f"{path.name}: {exc}") from None

@@ -1,0 +1,86 @@
+"""Which visible pedestrian the ego must yield to, and whether it still can
+by yielding or must emergency-brake (paper sec. III-C, Table I e5-e8).
+
+A pedestrian is to be yielded if, moving on at its current velocity, it is
+inside the ego's path corridor at some time while the ego, at
+``max(v, v_predict_min)``, would pass it (with a time margin on both sides).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from pedrisk_sumo.core.snapshot import EgoView, PedestrianView, RoadView
+
+
+@dataclass(frozen=True)
+class YieldParams:
+    #: Corridor half width beyond the ego's half width [m]; chosen here: a lateral safety margin.
+    lateral_margin_m: float = 0.5
+    #: The ego stops this far before the pedestrian's near side [m]; chosen here.
+    stop_margin_m: float = 2.0
+    #: Time margin around the ego's passage [s]; chosen here.
+    time_margin_s: float = 1.0
+    #: Speed assumed for a slower ego when predicting its passage [m/s]; chosen
+    #: here: a stopped ego will move off, so it must not ignore pedestrians ahead.
+    v_predict_min_mps: float = 2.0
+    #: Yielding deceleration limit [m/s^2]; chosen here: a firm, non-emergency stop.
+    a_yield_mps2: float = 3.5
+
+    def __post_init__(self) -> None:
+        if min(self.lateral_margin_m, self.stop_margin_m, self.time_margin_s) < 0:
+            raise ValueError("margins must be >= 0")
+        if self.v_predict_min_mps <= 0 or self.a_yield_mps2 <= 0:
+            raise ValueError("v_predict_min_mps and a_yield_mps2 must be positive")
+
+
+@dataclass(frozen=True)
+class YieldTarget:
+    id: str
+    s: float  #: pedestrian's arc length [m]
+    gap: float  #: distance from the ego's front to the stop line [m]
+
+
+def _corridor_interval(lat: float, v_lat: float, half: float) -> tuple[float, float] | None:
+    """Times [t_in, t_out] during which the lateral offset is within +-half."""
+    if abs(lat) <= half:
+        if v_lat == 0.0:
+            return 0.0, math.inf
+        edge = math.copysign(half, v_lat)
+        return 0.0, (edge - lat) / v_lat
+    if lat * v_lat >= 0.0:  # outside and not approaching
+        return None
+    speed = abs(v_lat)
+    return (abs(lat) - half) / speed, (abs(lat) + half) / speed
+
+
+def yield_target(
+    ego: EgoView,
+    pedestrians: tuple[PedestrianView, ...],
+    road: RoadView,
+    p: YieldParams,
+    horizon_m: float,
+) -> YieldTarget | None:
+    """The nearest visible pedestrian ahead to be yielded, or None."""
+    path = road.path
+    v_eff = max(ego.speed, p.v_predict_min_mps)
+    length = ego.footprint.length
+    best = None
+    for q in pedestrians:
+        s, lat = path.project(q.x, q.y)
+        ahead = s - q.radius - ego.s
+        if ahead < -2.0 * q.radius or ahead > horizon_m:  # its far side is behind the front bumper
+            continue
+        h = path.heading(s)
+        v_lat = -math.sin(h) * q.vx + math.cos(h) * q.vy
+        interval = _corridor_interval(
+            lat, v_lat, 0.5 * ego.footprint.width + p.lateral_margin_m + q.radius
+        )
+        if interval is None:
+            continue
+        t_arrive = max(ahead, 0.0) / v_eff - p.time_margin_s
+        t_leave = (ahead + 2 * q.radius + length) / v_eff + p.time_margin_s
+        if interval[0] <= t_leave and interval[1] >= t_arrive and (best is None or s < best.s):
+            best = YieldTarget(q.id, s, ahead - p.stop_margin_m)
+    return best
