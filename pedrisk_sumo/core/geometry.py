@@ -114,6 +114,16 @@ class PathFrame:
         base = pts[i] + unit[i] * (s - s0[i])
         return float(base[0] - uy * l), float(base[1] + ux * l)
 
+    def points_at(self, s: np.ndarray, l: np.ndarray | float = 0.0) -> np.ndarray:  # noqa: E741
+        """Vectorised :meth:`point`: an (n, 2) array for arc lengths ``s`` and offsets ``l``."""
+        pts, unit, seg_len, s0 = self._arrays
+        s = np.asarray(s, dtype=float)
+        i = np.clip(np.searchsorted(s0, s, side="right") - 1, 0, len(seg_len) - 1)
+        u = unit[i]
+        base = pts[i] + u * (s - s0[i])[:, None]
+        lat = np.broadcast_to(np.asarray(l, dtype=float), s.shape)
+        return np.column_stack([base[:, 0] - u[:, 1] * lat, base[:, 1] + u[:, 0] * lat])
+
     def heading(self, s: float) -> float:
         """Direction of travel at arc length s [rad]."""
         _, unit, seg_len, s0 = self._arrays

@@ -84,13 +84,21 @@ def sensor_sector(x: float, y: float, heading: float, p: SensorParams) -> Polygo
     return Polygon(np.vstack([[x, y], arc]))
 
 
-def shadow(x: float, y: float, footprint: Footprint, reach: float) -> Polygon:
-    """The region a rectangle hides from a point: hull of it and its far projection."""
-    corners = np.asarray(footprint.corners())
-    rel = corners - [x, y]
-    dist = np.hypot(rel[:, 0], rel[:, 1])
-    far = np.array([x, y]) + rel / np.maximum(dist, 1e-9)[:, None] * reach
-    return shapely.convex_hull(shapely.MultiPoint(np.vstack([corners, far])))
+def corner_array(footprints: list[Footprint]) -> np.ndarray:
+    """Corners of many rectangles: an (n, 4, 2) array."""
+    return np.array([f.corners() for f in footprints], dtype=float).reshape(-1, 4, 2)
+
+
+def shadows(x: float, y: float, corners: np.ndarray, reach: float) -> np.ndarray:
+    """The regions rectangles hide from a point: for each, the convex hull of
+    its corners and their projections to distance ``reach`` (vectorised)."""
+    rel = corners - np.array([x, y])
+    dist = np.maximum(np.hypot(rel[..., 0], rel[..., 1]), 1e-9)
+    far = np.array([x, y]) + rel / dist[..., None] * reach
+    hull_points = np.concatenate([corners, far], axis=1)  # (n, 8, 2)
+    n = len(hull_points)
+    multi = shapely.multipoints(hull_points.reshape(-1, 2), indices=np.repeat(np.arange(n), 8))
+    return shapely.convex_hull(multi)
 
 
 def perceive(snapshot: Snapshot, p: SensorParams, occlusion: bool = True) -> Perception:
@@ -100,17 +108,24 @@ def perceive(snapshot: Snapshot, p: SensorParams, occlusion: bool = True) -> Per
     sector = sensor_sector(x, y, ego.footprint.heading, p)
     reach = 2.0 * p.r_visible_m
     near = [v for v in snapshot.vehicles if v.footprint.distance_to(x, y) <= p.r_visible_m]
-    visible, shadows = sector, None
+    visible, hidden_by_vehicles = sector, None
+    corners = corner_array([v.footprint for v in near])
     if occlusion and near:
-        shadows = shapely.union_all([shadow(x, y, v.footprint, reach) for v in near])
-        visible = sector.difference(shadows)
-    seen = visible.buffer(1e-6)
-    vehicles = tuple(v for v in near if seen.intersects(Polygon(v.footprint.corners())))
-    pedestrians = tuple(
-        q
-        for q in snapshot.pedestrians
-        if visible.intersects(shapely.Point(q.x, q.y).buffer(q.radius, quad_segs=4))
-    )
+        hidden_by_vehicles = shapely.union_all(shadows(x, y, corners, reach))
+        visible = sector.difference(hidden_by_vehicles)
+    vehicles: tuple[VehicleView, ...] = ()
+    if near:
+        outlines = shapely.polygons(corners)
+        touched = shapely.intersects(visible.buffer(1e-6), outlines)
+        vehicles = tuple(v for v, ok in zip(near, touched.tolist(), strict=True) if ok)
+    pedestrians: tuple[PedestrianView, ...] = ()
+    if snapshot.pedestrians:
+        centres = shapely.points([(q.x, q.y) for q in snapshot.pedestrians])
+        radii = np.array([q.radius for q in snapshot.pedestrians])
+        inside = shapely.dwithin(visible, centres, radii)
+        pedestrians = tuple(
+            q for q, ok in zip(snapshot.pedestrians, inside.tolist(), strict=True) if ok
+        )
     s0 = ego.s
     crosswalks = tuple(
         c
@@ -125,10 +140,12 @@ def perceive(snapshot: Snapshot, p: SensorParams, occlusion: bool = True) -> Per
     for side, offset in enumerate(snapshot.road.kerb_offsets):
         if len(kerb_s) == 0:
             break
-        pts = np.array([path.point(float(s), offset) for s in kerb_s])
+        pts = path.points_at(kerb_s, offset)
         out_of_range = np.hypot(pts[:, 0] - x, pts[:, 1] - y) > p.r_visible_m
         occluded = (
-            shapely.contains_xy(shadows, pts[:, 0], pts[:, 1]) if shadows is not None else False
+            shapely.contains_xy(hidden_by_vehicles, pts[:, 0], pts[:, 1])
+            if hidden_by_vehicles is not None
+            else False
         )
         hidden[side] = out_of_range | occluded
     return Perception(visible, vehicles, pedestrians, crosswalks, kerb_s, hidden)

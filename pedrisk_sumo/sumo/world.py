@@ -14,6 +14,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from pedrisk_sumo.core.geometry import Footprint, PathFrame
 from pedrisk_sumo.core.snapshot import (
     CrosswalkView,
@@ -308,10 +310,13 @@ class SumoStreetWorld:
         moved person's stage into a short walk that ends (and removes the
         person) unless it is moved again.
         """
-        path = self._road.path
+        if not positions:
+            return
+        xy = self._road.path.points_at(
+            np.array([p.s for p in positions]), np.array([p.l for p in positions])
+        )
         move = self._conn.person.moveToXY
-        for p in positions:
-            x, y = path.point(p.s, p.l)
+        for p, (x, y) in zip(positions, xy.tolist(), strict=True):
             move(p.id, "", x, y, keepRoute=2)
 
     def step(self) -> Snapshot | None:

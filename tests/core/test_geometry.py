@@ -42,3 +42,14 @@ def test_path_frame_straight_and_bent():
 def test_path_needs_two_points():
     with pytest.raises(ValueError):
         PathFrame(((0.0, 0.0),))
+
+
+def test_vectorised_points_match_point():
+    import numpy as np
+
+    bent = PathFrame(((0.0, 0.0), (10.0, 0.0), (10.0, 10.0), (20.0, 15.0)))
+    s = np.linspace(-2.0, 30.0, 57)
+    lat = np.linspace(-3.0, 3.0, 57)
+    expected = [bent.point(float(a), float(b)) for a, b in zip(s, lat, strict=True)]
+    assert bent.points_at(s, lat) == pytest.approx(np.array(expected))
+    assert bent.points_at(s, 1.5)[:, 1] == pytest.approx([bent.point(float(a), 1.5)[1] for a in s])
