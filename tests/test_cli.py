@@ -28,7 +28,7 @@ def test_runs_and_prints_the_metrics(tmp_path):
         cwd=tmp_path,
     )
     assert out.returncode == 0, out.stderr
-    assert "sc1 cruise episode 1 seed" in out.stdout
+    assert (tmp_path / "results" / "sc1" / "episodes.csv").exists()  # the default --out
     for metric in ("mt1", "mt2", "mt3", "mt4"):
         assert metric in out.stdout
 

@@ -1,0 +1,190 @@
+"""Evaluate controllers on a scenario: jobs out, episodes.csv / errors.csv /
+summary.json / table.md / figures in.
+
+Rows are appended and flushed as episodes finish, so an interrupted run loses
+only the episodes in flight; ``resume=True`` skips the episodes already in
+``episodes.csv`` (and retries those in ``errors.csv``).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from pedrisk_sumo.batch.jobs import COLUMNS, ERROR_COLUMNS, Job, JobOutcome, format_value, run_job
+from pedrisk_sumo.batch.overrides import RunConfig
+from pedrisk_sumo.batch.report import (
+    controller_summary,
+    figures,
+    metrics_from_row,
+    summary_document,
+    table,
+)
+from pedrisk_sumo.seeding import episode_seed
+
+
+class OutputDirError(ValueError):
+    """The output folder cannot be used as asked (would lose or mix data)."""
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    run: RunConfig
+    controllers: tuple[str, ...]
+    episodes: int
+    seed: int
+    backend: str = "libsumo"
+    sumo_args: tuple[str, ...] = ()
+    fcd_dir: str | None = None
+
+    def manifest(self) -> dict:
+        """What must match for --resume to continue a run."""
+        return {
+            "scenario": self.run.scenario.name,
+            "seed": self.seed,
+            "backend": self.backend,
+            "sumo_args": list(self.sumo_args),
+            "config": self.run.as_dict(),
+        }
+
+    def jobs(self) -> list[Job]:
+        return [
+            Job(
+                self.run.scenario,
+                c,
+                self.run.controller,
+                i,
+                episode_seed(self.seed, i),
+                self.backend,
+                self.sumo_args,
+                self.fcd_dir,
+            )
+            for i in range(self.episodes)
+            for c in self.controllers
+        ]
+
+
+@dataclass(frozen=True)
+class EvaluationResult:
+    out_dir: Path
+    summary: dict
+    table: str
+    errors: int  #: episodes that failed in this run
+
+
+def _read_rows(path: Path, columns: Sequence[str]) -> list[dict]:
+    """Complete rows of a CSV; a torn last line (a killed writer) is cut off the file."""
+    if not path.exists():
+        return []
+    with open(path, newline="") as handle:
+        text = handle.read()
+    lines = text.splitlines(keepends=True)
+    if not lines:
+        return []
+    if tuple(next(csv.reader([lines[0]]))) != tuple(columns):
+        raise OutputDirError(f"{path}: unexpected header (not a pedrisk_sumo file of this version)")
+    good = [lines[0]]
+    for line in lines[1:]:
+        if not line.endswith("\n") or len(next(csv.reader([line]))) != len(columns):
+            break  # a torn write: everything from here was in flight
+        good.append(line)
+    if len(good) != len(lines):
+        with open(path, "w", newline="") as handle:
+            handle.writelines(good)
+    return list(csv.DictReader(good))
+
+
+class _Appender:
+    """Appends CSV rows, flushing each one to the file."""
+
+    def __init__(self, path: Path, columns: Sequence[str]) -> None:
+        new = not path.exists() or path.stat().st_size == 0
+        self._handle = open(path, "a", newline="")  # noqa: SIM115 - closed in close()
+        self._writer = csv.writer(self._handle, lineterminator="\n")
+        self._columns = columns
+        if new:
+            self._writer.writerow(columns)
+            self._handle.flush()
+
+    def write(self, row: dict) -> None:
+        self._writer.writerow([format_value(row[c]) for c in self._columns])
+        self._handle.flush()
+        os.fsync(self._handle.fileno())
+
+    def close(self) -> None:
+        self._handle.close()
+
+
+def evaluate(
+    ev: Evaluation,
+    out_dir: Path,
+    executor,
+    *,
+    resume: bool = False,
+    progress: Callable[[int], object] | None = None,
+    job_fn: Callable[[Job], JobOutcome] = run_job,
+    versions: dict | None = None,
+) -> EvaluationResult:
+    """Run the evaluation's missing episodes on ``executor`` and write the reports."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    episodes_csv, errors_csv, manifest_path = (
+        out_dir / "episodes.csv",
+        out_dir / "errors.csv",
+        out_dir / "run.json",
+    )
+    manifest = ev.manifest()
+    if episodes_csv.exists() and not resume:
+        raise OutputDirError(
+            f"{out_dir} already holds results; use --resume to complete them or another --out"
+        )
+    if resume and manifest_path.exists():
+        previous = json.loads(manifest_path.read_text())
+        if previous != json.loads(json.dumps(manifest)):
+            raise OutputDirError(
+                f"{out_dir}: --resume with a different scenario, seed or configuration than the run there"
+            )
+    manifest_path.write_text(json.dumps(manifest, indent=1, sort_keys=True) + "\n")
+    done = {(r["controller"], int(r["episode"])) for r in _read_rows(episodes_csv, COLUMNS)}
+    _read_rows(errors_csv, ERROR_COLUMNS)  # repairs a torn last line
+    todo = [job for job in ev.jobs() if job.key not in done]
+    if ev.fcd_dir is not None:
+        Path(ev.fcd_dir).mkdir(parents=True, exist_ok=True)
+    rows_out, errors_out = _Appender(episodes_csv, COLUMNS), _Appender(errors_csv, ERROR_COLUMNS)
+    failures = 0
+    try:
+        for outcome in executor.run(job_fn, todo):
+            if outcome.row is not None:
+                rows_out.write(outcome.row)
+            else:
+                errors_out.write(outcome.error)
+                failures += 1
+            if progress is not None:
+                progress(1)
+    finally:
+        rows_out.close()
+        errors_out.close()
+    return report(ev, out_dir, failures, versions or {})
+
+
+def report(ev: Evaluation, out_dir: Path, failures: int, versions: dict) -> EvaluationResult:
+    """summary.json, table.md and figures from everything in episodes.csv."""
+    rows = [
+        r for r in _read_rows(out_dir / "episodes.csv", COLUMNS)
+        if r["controller"] in ev.controllers and int(r["episode"]) < ev.episodes
+    ]  # fmt: skip
+    per_controller = {}
+    for c in ev.controllers:
+        eps = sorted((r for r in rows if r["controller"] == c), key=lambda r: int(r["episode"]))
+        per_controller[c] = controller_summary([metrics_from_row(r) for r in eps])
+    doc = summary_document(
+        ev.run.scenario.name, ev.episodes, ev.seed, per_controller, ev.run.as_dict(), versions
+    )
+    (out_dir / "summary.json").write_text(json.dumps(doc, indent=1, sort_keys=False) + "\n")
+    text = table(per_controller, ev.run.scenario.name)
+    (out_dir / "table.md").write_text(text + "\n")
+    figures(per_controller, ev.run.scenario.name, out_dir)
+    return EvaluationResult(out_dir, doc, text, failures)

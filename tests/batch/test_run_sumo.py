@@ -1,0 +1,295 @@
+"""The batch runner: output contract, resume, error isolation, determinism, bad input."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from pedrisk_sumo.batch.executors import InProcess
+from pedrisk_sumo.batch.jobs import COLUMNS, JobOutcome, run_job
+from pedrisk_sumo.batch.overrides import RunConfig
+from pedrisk_sumo.batch.runner import Evaluation, evaluate
+from pedrisk_sumo.cli.run_sumo import main
+from pedrisk_sumo.controllers import ControllerConfig
+from pedrisk_sumo.scenario.spec import load_scenario
+
+SCRIPT = Path(__file__).resolve().parents[2] / "scripts" / "run_sumo.py"
+
+
+def sorted_csv(path: Path) -> list[str]:
+    lines = path.read_text().splitlines()
+    return [lines[0], *sorted(lines[1:])]
+
+
+def test_output_contract(tmp_path, capsys):
+    out = tmp_path / "r"
+    assert (
+        main(
+            [
+                "--scenario",
+                "sc1",
+                "--episodes",
+                "2",
+                "--controllers",
+                "b1,proposed",
+                "--workers",
+                "1",
+                "--out",
+                str(out),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
+    header = (out / "episodes.csv").read_text().splitlines()[0].split(",")
+    assert header == list(COLUMNS)
+    for required in ("scenario", "controller", "episode", "seed", "finished", "collision", "yields_ok", "yields_failed",
+                     "decel_mean", "ebrake_time_s", "travel_time_s", "min_ped_distance_m"):  # fmt: skip
+        assert required in header
+    assert len(sorted_csv(out / "episodes.csv")) == 1 + 4
+    doc = json.loads((out / "summary.json").read_text())
+    assert (doc["scenario"], doc["episodes"], doc["seed"]) == ("sc1", 2, 0)
+    assert set(doc["controllers"]) == {"b1", "proposed"}
+    c = doc["controllers"]["proposed"]
+    assert set(c["mt1"]) == {"successful", "unsuccessful"} and isinstance(c["mt3"], int)
+    assert set(c["mt2"]) == set(c["mt4"]) == set(c["travel_time"]) == {"mean", "std"}
+    assert isinstance(c["collisions"], int) and "mt3_rate" in c["ci95"]
+    assert doc["config"]["scenario"]["name"] == "sc1" and "fsm" in doc["config"]["controller"]
+    assert set(doc["versions"]) == {"pedrisk_sumo", "sumo"}
+    table = (out / "table.md").read_text()
+    assert "mt1" in table and table.strip() in capsys.readouterr().out
+    for fig in (
+        "mt1_yields.png",
+        "mt3_finishes.png",
+        "mt4_ebrake.png",
+        "safety_vs_travel_time.png",
+    ):
+        assert (out / fig).stat().st_size > 1000
+
+
+def test_same_results_across_worker_counts_and_dask(tmp_path):
+    args = [
+        "--scenario",
+        "sc1",
+        "--episodes",
+        "3",
+        "--controllers",
+        "b2,proposed",
+        "--quiet",
+        "--seed",
+        "5",
+    ]
+    assert main([*args, "--workers", "1", "--out", str(tmp_path / "w1")]) == 0
+    assert main([*args, "--workers", "2", "--out", str(tmp_path / "w2")]) == 0
+    from distributed import LocalCluster
+
+    with LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        assert (
+            main([*args, "--dask", cluster.scheduler_address, "--out", str(tmp_path / "dask")]) == 0
+        )
+    reference = sorted_csv(tmp_path / "w1" / "episodes.csv")
+    assert sorted_csv(tmp_path / "w2" / "episodes.csv") == reference
+    assert sorted_csv(tmp_path / "dask" / "episodes.csv") == reference
+    assert main([*args, "--workers", "1", "--out", str(tmp_path / "again")]) == 0
+    assert sorted_csv(tmp_path / "again" / "episodes.csv") == reference
+
+
+def test_resume_after_a_killed_run(tmp_path):
+    args = [
+        sys.executable,
+        str(SCRIPT),
+        "--scenario",
+        "sc2",
+        "--episodes",
+        "4",
+        "--controllers",
+        "b2",
+        "--workers",
+        "1",
+        "--quiet",
+    ]
+    full = tmp_path / "full"
+    assert subprocess.run([*args, "--out", str(full)], capture_output=True).returncode == 0
+    killed = tmp_path / "killed"
+    proc = subprocess.Popen(
+        [*args, "--out", str(killed)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
+    )
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        csv_path = killed / "episodes.csv"
+        if csv_path.exists() and len(csv_path.read_text().splitlines()) >= 3:  # header + 2 episodes
+            break
+        time.sleep(0.05)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    rows = (killed / "episodes.csv").read_text().splitlines()
+    assert 2 <= len(rows) - 1 < 4, "the kill must land mid-run"
+    with open(killed / "episodes.csv", "a") as handle:
+        handle.write("sc2,b2,3,123")  # a torn line, as a crash mid-write leaves
+    assert (
+        subprocess.run([*args, "--out", str(killed), "--resume"], capture_output=True).returncode
+        == 0
+    )
+    assert sorted_csv(killed / "episodes.csv") == sorted_csv(full / "episodes.csv")
+    assert (
+        json.loads((killed / "summary.json").read_text())["controllers"]
+        == json.loads((full / "summary.json").read_text())["controllers"]
+    )
+
+
+def _fail_episode_1(job):
+    if job.episode == 1:
+        raise RuntimeError("injected failure")
+    return run_job(job)
+
+
+def _guarded(job):
+    try:
+        return _fail_episode_1(job)
+    except RuntimeError as exc:
+        return JobOutcome(job.key, None, {"scenario": job.scenario.name, "controller": job.controller, "episode": job.episode,
+                                          "seed": job.seed, "error": str(exc), "traceback": "Traceback: injected"})  # fmt: skip
+
+
+def test_one_failing_episode_is_recorded_and_the_run_goes_on(tmp_path):
+    ev = Evaluation(RunConfig(load_scenario("sc1"), ControllerConfig()), ("b1",), 3, 0)
+    result = evaluate(ev, tmp_path, InProcess(), job_fn=_guarded)
+    assert result.errors == 1
+    errors = (tmp_path / "errors.csv").read_text().splitlines()
+    assert len(errors) == 2 and ",1," in errors[1] and "injected failure" in errors[1]
+    assert len((tmp_path / "episodes.csv").read_text().splitlines()) == 1 + 2
+
+
+def test_a_sumo_failure_is_recorded_with_seed_and_traceback_and_exits_1(tmp_path):
+    out = tmp_path / "r"
+    code = main(["--scenario", "sc1", "--episodes", "2", "--controllers", "b1", "--workers", "1", "--out", str(out),
+                 "--quiet", "--sumo-args=--no-such-sumo-option"])  # fmt: skip
+    assert code == 1
+    import csv
+
+    with open(out / "errors.csv") as handle:
+        rows = list(csv.DictReader(handle))
+    assert len(rows) == 2 and all(r["seed"] and "Traceback" in r["traceback"] for r in rows)
+
+
+@pytest.mark.parametrize(
+    "extra, message",
+    [
+        (
+            ["--set", "controller.fsm.alpha3=0.5"],
+            "controller.fsm.alpha3: unknown key; did you mean alpha",
+        ),
+        (["--set", "scenario.pedestrians.count=3"], "scenario.pedestrians.count: expected a list"),
+        (["--set", "fsm.alpha1=0.5"], "keys start with scenario. or controller."),
+        (["--set", "novalue"], "expected key=value"),
+        (["--workers", "0"], "--workers: must be at least 1"),
+        (["--controllers", "b1,b9"], "unknown controller 'b9'"),
+    ],
+)
+def test_bad_flags_are_one_line_and_exit_2(tmp_path, capsys, extra, message):
+    assert main(["--scenario", "sc1", "--episodes", "1", "--out", str(tmp_path / "x"), *extra]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1
+
+
+def test_malformed_sweep_and_existing_output(tmp_path, capsys):
+    sweep = tmp_path / "s.toml"
+    sweep.write_text(
+        'mode = "zip"\n[values]\n"controller.fsm.alpha1" = [0.5, 0.6]\n"controller.fsm.alpha2" = [0.3]\n'
+    )
+    assert main(["--scenario", "sc1", "--episodes", "1", "--sweep", str(sweep)]) == 2
+    assert "zip mode needs lists of equal length" in capsys.readouterr().err
+    sweep.write_text('modes = "grid"\n')
+    assert main(["--scenario", "sc1", "--episodes", "1", "--sweep", str(sweep)]) == 2
+    assert "modes: unknown key" in capsys.readouterr().err
+    out = tmp_path / "r"
+    base = [
+        "--scenario",
+        "sc1",
+        "--episodes",
+        "1",
+        "--controllers",
+        "b1",
+        "--workers",
+        "1",
+        "--out",
+        str(out),
+        "--quiet",
+    ]
+    assert main(base) == 0
+    before = (out / "episodes.csv").read_text()
+    assert main(base) == 2
+    assert "already holds results" in capsys.readouterr().err
+    assert main([*base, "--resume", "--seed", "9"]) == 2
+    assert "different scenario, seed or configuration" in capsys.readouterr().err
+    assert (out / "episodes.csv").read_text() == before  # nothing lost
+
+
+def test_sweep_writes_a_folder_per_point_and_a_combined_table(tmp_path):
+    sweep = tmp_path / "s.toml"
+    sweep.write_text('mode = "grid"\n[values]\n"controller.fsm.alpha1" = [0.5, 0.8]\n')
+    out = tmp_path / "sw"
+    assert (
+        main(
+            [
+                "--scenario",
+                "sc1",
+                "--episodes",
+                "1",
+                "--controllers",
+                "proposed",
+                "--workers",
+                "1",
+                "--out",
+                str(out),
+                "--sweep",
+                str(sweep),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
+    assert (out / "point_000" / "episodes.csv").exists() and (
+        out / "point_001" / "summary.json"
+    ).exists()
+    doc = json.loads((out / "point_001" / "summary.json").read_text())
+    assert doc["config"]["controller"]["fsm"]["alpha1"] == 0.8
+    lines = (out / "sweep.csv").read_text().splitlines()
+    assert (
+        lines[0].startswith("scenario,point,controller.fsm.alpha1,controller") and len(lines) == 3
+    )
+
+
+def test_fcd_output_per_episode_with_persons(tmp_path):
+    out, fcd = tmp_path / "r", tmp_path / "fcd"
+    assert (
+        main(
+            [
+                "--scenario",
+                "sc1",
+                "--episodes",
+                "2",
+                "--controllers",
+                "b1",
+                "--workers",
+                "1",
+                "--out",
+                str(out),
+                "--fcd",
+                str(fcd),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
+    files = sorted((fcd / "sc1").glob("*.fcd.xml"))
+    assert [f.name for f in files] == ["b1_00000.fcd.xml", "b1_00001.fcd.xml"]
+    text = files[0].read_text()
+    assert "<person" in text and 'id="ego"' in text and text.rstrip().endswith("</fcd-export>")
