@@ -38,6 +38,7 @@ class Job:
     backend: str = "libsumo"
     sumo_args: tuple[str, ...] = ()
     fcd_dir: str | None = None
+    net_file: str | None = None
 
     @property
     def key(self) -> tuple[str, int]:
@@ -95,6 +96,7 @@ def run_job(job: Job) -> JobOutcome:
             job.seed,
             session=_session(job.backend),
             sumo_args=args,
+            net_file=Path(job.net_file) if job.net_file else None,
             controller_name=job.controller,
         )
         if job.fcd_dir is not None:

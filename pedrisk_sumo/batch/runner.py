@@ -40,6 +40,7 @@ class Evaluation:
     backend: str = "libsumo"
     sumo_args: tuple[str, ...] = ()
     fcd_dir: str | None = None
+    net_file: str | None = None
 
     def manifest(self) -> dict:
         """What must match for --resume to continue a run."""
@@ -48,6 +49,7 @@ class Evaluation:
             "seed": self.seed,
             "backend": self.backend,
             "sumo_args": list(self.sumo_args),
+            "net_file": self.net_file,
             "config": self.run.as_dict(),
         }
 
@@ -62,6 +64,7 @@ class Evaluation:
                 self.backend,
                 self.sumo_args,
                 self.fcd_dir,
+                self.net_file,
             )
             for i in range(self.episodes)
             for c in self.controllers

@@ -184,8 +184,9 @@ def main(argv: Sequence[str] | None = None) -> int:
                 if args.fcd is None
                 else str(args.fcd / scenario / (f"point_{k:03d}" if len(points) > 1 else ""))
             )
+            net = str(args.net.resolve()) if args.net is not None else None
             ev = Evaluation(
-                run, tuple(names), args.episodes, args.seed, args.backend, sumo_args, fcd
+                run, tuple(names), args.episodes, args.seed, args.backend, sumo_args, fcd, net
             )
             result = evaluate(
                 ev, out, executor, resume=args.resume, progress=tick, versions=versions

@@ -293,3 +293,33 @@ def test_fcd_output_per_episode_with_persons(tmp_path):
     assert [f.name for f in files] == ["b1_00000.fcd.xml", "b1_00001.fcd.xml"]
     text = files[0].read_text()
     assert "<person" in text and 'id="ego"' in text and text.rstrip().endswith("</fcd-export>")
+
+
+def test_a_given_net_is_used(tmp_path):
+    from pedrisk_sumo.scenario.street import StreetGeometry
+    from pedrisk_sumo.sumo.net import street_net
+
+    net = tmp_path / "my.net.xml"
+    net.write_bytes(street_net(StreetGeometry()).read_bytes())
+    out = tmp_path / "r"
+    assert (
+        main(
+            [
+                "--scenario",
+                "sc1",
+                "--episodes",
+                "1",
+                "--controllers",
+                "b1",
+                "--workers",
+                "1",
+                "--out",
+                str(out),
+                "--net",
+                str(net),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
+    assert json.loads((out / "run.json").read_text())["net_file"] == str(net.resolve())
