@@ -21,7 +21,10 @@ class InProcess:
             yield fn(job)
 
     def close(self) -> None:
-        pass
+        """Stops this process's SUMO (libsumo allows one per process)."""
+        from pedrisk_sumo.batch.jobs import close_worker_session
+
+        close_worker_session()
 
 
 class LocalPool:

@@ -72,7 +72,8 @@ def _session(backend: str):
     return _Worker.session
 
 
-def _close_session() -> None:
+def close_worker_session() -> None:
+    """Stop the SUMO session this process keeps for its jobs."""
     if _Worker.session is not None:
         _Worker.session.close()
         _Worker.session = None
@@ -100,10 +101,10 @@ def run_job(job: Job) -> JobOutcome:
             controller_name=job.controller,
         )
         if job.fcd_dir is not None:
-            _close_session()  # flushes the FCD file
+            close_worker_session()  # flushes the FCD file
         return JobOutcome(job.key, row_of(episode_metrics(result), job.episode), None)
     except Exception as exc:  # noqa: BLE001 - recorded, the sweep goes on
-        _close_session()  # a failed SUMO is restarted by the next job
+        close_worker_session()  # a failed SUMO is restarted by the next job
         error = {
             "scenario": job.scenario.name,
             "controller": job.controller,

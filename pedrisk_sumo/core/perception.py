@@ -108,8 +108,19 @@ def perceive(snapshot: Snapshot, p: SensorParams, occlusion: bool = True) -> Per
     sector = sensor_sector(x, y, ego.footprint.heading, p)
     reach = 2.0 * p.r_visible_m
     near = [v for v in snapshot.vehicles if v.footprint.distance_to(x, y) <= p.r_visible_m]
-    visible, hidden_by_vehicles = sector, None
     corners = corner_array([v.footprint for v in near])
+    if near and p.fov_deg <= 180.0:
+        # A vehicle wholly behind the sensor's plane shadows only what lies
+        # behind that plane: outside a forward sector of at most 180 degrees,
+        # and behind every kerb sample as long as the path ahead bends less
+        # than 90 degrees within range (a test checks the equivalence).
+        forward = (corners[..., 0] - x) * math.cos(ego.footprint.heading) + (
+            corners[..., 1] - y
+        ) * math.sin(ego.footprint.heading)
+        ahead = (forward > 0.0).any(axis=1)
+        near = [v for v, keep in zip(near, ahead.tolist(), strict=True) if keep]
+        corners = corners[ahead]
+    visible, hidden_by_vehicles = sector, None
     if occlusion and near:
         hidden_by_vehicles = shapely.union_all(shadows(x, y, corners, reach))
         visible = sector.difference(hidden_by_vehicles)

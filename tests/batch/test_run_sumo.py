@@ -160,7 +160,11 @@ def _guarded(job):
 
 def test_one_failing_episode_is_recorded_and_the_run_goes_on(tmp_path):
     ev = Evaluation(RunConfig(load_scenario("sc1"), ControllerConfig()), ("b1",), 3, 0)
-    result = evaluate(ev, tmp_path, InProcess(), job_fn=_guarded)
+    executor = InProcess()
+    try:
+        result = evaluate(ev, tmp_path, executor, job_fn=_guarded)
+    finally:
+        executor.close()
     assert result.errors == 1
     errors = (tmp_path / "errors.csv").read_text().splitlines()
     assert len(errors) == 2 and ",1," in errors[1] and "injected failure" in errors[1]

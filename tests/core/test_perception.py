@@ -68,3 +68,31 @@ def test_hidden_kerb_stretches_behind_a_row_of_parked_cars():
     empty = perceive(scene(ego_s=10.0), P)
     assert not empty.kerb_hidden[:, (empty.kerb_s > 20) & (empty.kerb_s < 55)].any()
     assert np.all(np.diff(seen.kerb_s) > 0)
+
+
+def test_culling_vehicles_behind_the_sensor_changes_nothing():
+    """The fast path (vehicles behind the sensor dropped) against seeing everything."""
+    rng = np.random.default_rng(0)
+    for _ in range(60):
+        ego_s = float(rng.uniform(5, 90))
+        cars = [
+            parked(i, float(s), int(side))
+            for i, (s, side) in enumerate(
+                zip(rng.uniform(5, 96, 12), rng.choice([-1, 1], 12), strict=True)
+            )
+        ]
+        peds = [
+            ped(f"p{i}", float(s), float(lat))
+            for i, (s, lat) in enumerate(
+                zip(rng.uniform(0, 96, 8), rng.uniform(-6, 6, 8), strict=True)
+            )
+        ]
+        snap = scene(ego_s=ego_s, vehicles=cars, pedestrians=peds)
+        culled = perceive(snap, dataclasses.replace(P, fov_deg=180.0))  # culls behind the sensor
+        full = perceive(
+            snap, dataclasses.replace(P, fov_deg=180.0 + 1e-9)
+        )  # no culling above 180 deg
+        assert {q.id for q in culled.pedestrians} == {q.id for q in full.pedestrians}
+        assert np.array_equal(culled.kerb_hidden, full.kerb_hidden)
+        assert {v.id for v in culled.vehicles} == {v.id for v in full.vehicles}
+        assert culled.visible.symmetric_difference(full.visible).area < 1e-6
