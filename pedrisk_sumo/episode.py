@@ -74,14 +74,7 @@ def drive(
     for k in range(sim.max_steps):
         decision = controller.act(snap)
         world.apply(decision.acceleration)
-        crowd.advance(
-            snap.time - t0,
-            dt,
-            snap.ego.s,
-            snap.ego.speed,
-            snap.ego.footprint.length,
-            0.5 * snap.ego.footprint.width,
-        )
+        crowd.advance(snap.time - t0, dt, snap.ego.s, snap.ego.speed, snap.ego.footprint.length)
         world.move_pedestrians(crowd.positions())
         nxt = world.step()
         if nxt is None:  # the ego drove off the street's end

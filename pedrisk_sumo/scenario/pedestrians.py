@@ -12,9 +12,6 @@ from dataclasses import dataclass
 from pedrisk_sumo.scenario.generator import PedestrianPlan
 from pedrisk_sumo.scenario.street import StreetGeometry
 
-#: Crossers keep this clearance from the side of an ego beside them [m]; chosen here.
-SIDE_CLEARANCE_M = 0.3
-
 #: Sidewalk walkers stop this far from the street's ends [m]; chosen here:
 #: SUMO 1.28 crashes when a moved person is mapped onto the dead-end
 #: walkingarea at a street end.
@@ -55,23 +52,18 @@ class PedestrianCrowd:
         )
 
     def advance(
-        self,
-        time: float,
-        dt: float,
-        ego_front_s: float,
-        ego_speed: float,
-        ego_length: float = 0.0,
-        ego_half_width: float = 0.0,
+        self, time: float, dt: float, ego_front_s: float, ego_speed: float, ego_length: float = 0.0
     ) -> None:
         """Trigger crossers on the ego's time to arrival, then move everyone by dt.
 
-        A crosser does not walk into the side of the ego: while the ego's body
-        spans its crossing line, it does not step closer than
-        ``SIDE_CLEARANCE_M`` to the ego's side (a pedestrian ahead of the ego's
-        front keeps walking: that is the emergence the ego must handle).
+        A crosser does not step into the ego's lane while the ego's body spans
+        its crossing line: it waits at the lane's edge until the ego has gone
+        by. A crosser already in the lane, or ahead of the ego's front, keeps
+        walking: that is the emergence the ego must handle.
         """
         approach = max(ego_speed, self._min_ego_speed)
         ego_rear_s = ego_front_s - ego_length
+        lane_edge = 0.5 * self._street.lane_width_m + self._radius
         for i, plan in enumerate(self._plans):
             if plan.crosses and not self._started[i]:
                 ahead = plan.s - ego_front_s
@@ -79,22 +71,17 @@ class PedestrianCrowd:
                     self._started[i] = True
                     self.start_times[i] = time
             if plan.crosses and self._started[i]:
-                remaining = plan.target_l - self._l[i]
+                current = self._l[i]
+                remaining = plan.target_l - current
                 step = plan.speed * dt
                 new_l = (
                     plan.target_l
                     if abs(remaining) <= step
-                    else self._l[i] + math.copysign(step, remaining)
+                    else current + math.copysign(step, remaining)
                 )
                 beside = ego_rear_s - self._radius <= plan.s <= ego_front_s + self._radius
-                keep_out = ego_half_width + self._radius + SIDE_CLEARANCE_M
-                if beside and abs(new_l) < keep_out and abs(new_l) < abs(self._l[i]):
-                    # approaching the side of the ego: walk up to the clearance, no further
-                    new_l = (
-                        math.copysign(keep_out, self._l[i])
-                        if abs(self._l[i]) > keep_out
-                        else self._l[i]
-                    )
+                if beside and abs(current) >= lane_edge > abs(new_l):
+                    new_l = math.copysign(lane_edge, current)  # wait at the lane's edge
                 self._l[i] = new_l
             elif not plan.crosses:
                 s = self._s[i] + plan.direction * plan.speed * dt

@@ -4,7 +4,7 @@ from pedrisk_sumo.scenario.generator import MIDBLOCK, SIDEWALK, PedestrianPlan
 from pedrisk_sumo.scenario.pedestrians import PedestrianCrowd
 from pedrisk_sumo.scenario.street import StreetGeometry
 
-STREET = StreetGeometry()
+STREET = StreetGeometry()  # lane width 3 m
 CROSSER = PedestrianPlan("p", MIDBLOCK, 50.0, -3.0, 1.5, 2.0, 5.0, 0)
 WALKER = PedestrianPlan("w", SIDEWALK, 95.0, 5.5, 1.0, float("inf"), 5.5, 1)
 
@@ -41,3 +41,24 @@ def test_passed_crossers_never_start_and_walkers_stop_at_the_end():
     crosser, walker = crowd.positions()
     assert crosser.l == -3.0
     assert walker.s == pytest.approx(95.0) and walker.l == 5.5  # 1 m from the end
+
+
+def test_crosser_waits_at_the_lane_edge_while_the_ego_is_beside_it():
+    crowd = PedestrianCrowd((CROSSER,), STREET, 0.5, radius=0.25)
+    crowd.advance(0.0, 0.1, ego_front_s=45.0, ego_speed=5.0, ego_length=4.5)  # TTA 1 s: starts
+    for k in range(
+        1, 60
+    ):  # the ego stands beside the crossing line (front at 51 m, rear at 46.5 m)
+        crowd.advance(0.1 * k, 0.1, ego_front_s=51.0, ego_speed=0.0, ego_length=4.5)
+    assert crowd.positions()[0].l == pytest.approx(-1.75)  # lane half width 1.5 + radius
+    for k in range(60, 120):  # the ego has gone
+        crowd.advance(0.1 * k, 0.1, ego_front_s=70.0, ego_speed=8.0, ego_length=4.5)
+    assert crowd.positions()[0].l == pytest.approx(5.0)
+
+
+def test_crosser_already_in_the_lane_keeps_walking():
+    inside = PedestrianPlan("q", MIDBLOCK, 50.0, -1.0, 1.5, 2.0, 5.0, 0)
+    crowd = PedestrianCrowd((inside,), STREET, 0.5, radius=0.25)
+    crowd.advance(0.0, 0.1, ego_front_s=45.0, ego_speed=5.0, ego_length=4.5)
+    crowd.advance(0.1, 0.1, ego_front_s=50.1, ego_speed=0.0, ego_length=4.5)
+    assert crowd.positions()[0].l == pytest.approx(-1.0 + 0.3)
