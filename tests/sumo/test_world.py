@@ -107,3 +107,11 @@ def test_a_sumo_error_names_the_seed(libsumo_session):
 
     with pytest.raises(EpisodeError, match=r"seed 77\b"):
         run_episode("sc1", Broken(), 77, session=libsumo_session)
+
+
+def test_proposed_controller_gives_the_same_record_on_libsumo_and_traci():
+    with SumoSession("traci") as session:
+        over_socket = run_episode("sc2", "proposed", 21, session=session)
+    in_process = run_episode("sc2", "proposed", 21)
+    assert over_socket == in_process
+    assert {s.state for s in in_process.steps} >= {"yielding"}
