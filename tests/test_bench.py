@@ -15,10 +15,20 @@ def test_bench_prints_the_json_contract():
     )  # fmt: skip
     assert out.returncode == 0, out.stderr
     doc = json.loads(out.stdout.strip().splitlines()[-1])
-    assert set(doc) >= {"scenario", "episodes", "bare_step_ms", "step_ms", "ratio", "episodes_per_s", "peak_rss_mb"}
+    assert set(doc) >= {
+        "scenario",
+        "episodes",
+        "bare_step_ms",
+        "step_ms",
+        "ratio",
+        "episodes_per_s",
+        "peak_rss_mb",
+    }
     assert set(doc["step_ms"]) == set(doc["ratio"]) == set(doc["episodes_per_s"]) == {"b1"}
 
 
 def test_bench_bad_input_exits_2():
-    out = subprocess.run([sys.executable, str(SCRIPT), "--controllers", "zz"], capture_output=True, text=True)
+    out = subprocess.run(
+        [sys.executable, str(SCRIPT), "--controllers", "zz"], capture_output=True, text=True
+    )
     assert out.returncode == 2 and "unknown controller 'zz'" in out.stderr

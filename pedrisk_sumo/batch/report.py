@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from pedrisk_sumo.metrics import EpisodeMetrics, format_table, summarize
+from pedrisk_sumo.metrics import EpisodeMetrics, summarize
 
 #: Bootstrap resamples for the confidence intervals of means; chosen here.
 BOOTSTRAP_RESAMPLES = 1000
@@ -121,10 +121,6 @@ def summary_document(
             "versions": versions,
         }
     )
-
-
-def table(per_controller: dict, scenario: str) -> str:
-    return format_table(per_controller, scenario)
 
 
 def figures(per_controller: dict, scenario: str, out_dir: Path) -> list[Path]:

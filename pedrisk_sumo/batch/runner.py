@@ -22,8 +22,8 @@ from pedrisk_sumo.batch.report import (
     figures,
     metrics_from_row,
     summary_document,
-    table,
 )
+from pedrisk_sumo.metrics import format_table
 from pedrisk_sumo.seeding import episode_seed
 
 
@@ -187,7 +187,7 @@ def report(ev: Evaluation, out_dir: Path, failures: int, versions: dict) -> Eval
         ev.run.scenario.name, ev.episodes, ev.seed, per_controller, ev.run.as_dict(), versions
     )
     (out_dir / "summary.json").write_text(json.dumps(doc, indent=1, sort_keys=False) + "\n")
-    text = table(per_controller, ev.run.scenario.name)
+    text = format_table(per_controller, ev.run.scenario.name)
     (out_dir / "table.md").write_text(text + "\n")
     figures(per_controller, ev.run.scenario.name, out_dir)
     return EvaluationResult(out_dir, doc, text, failures)

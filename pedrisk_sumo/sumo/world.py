@@ -56,10 +56,6 @@ def navigation_to_heading(angle_deg: float) -> float:
     return math.radians(90.0 - angle_deg)
 
 
-def heading_to_navigation(heading: float) -> float:
-    return (90.0 - math.degrees(heading)) % 360.0
-
-
 def lane_chain(conn: Any, first_lane: str, edges: Sequence[str]) -> list[str]:
     """Lane IDs from ``first_lane`` along ``edges``, internal junction lanes included."""
     lanes = [first_lane]
