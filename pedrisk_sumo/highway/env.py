@@ -1,0 +1,382 @@
+"""The street scenario as a highway-env environment.
+
+:class:`PedRiskStreetEnv` is an :class:`~highway_env.envs.common.abstract.AbstractEnv`
+built the highway-env way: ``default_config``, ``_reset`` (road and actors),
+``_rewards`` / ``_reward``, ``_is_terminated``, ``_is_truncated``. The road is
+the scenario's street (parking lane, travel lane, parking lane); parked cars
+are solid obstacles, pedestrians walking road objects that can be hit; the ego
+is commanded by its longitudinal acceleration (``ContinuousAction``,
+longitudinal only). One environment step is one control step of the
+scenario (``simulation_frequency = policy_frequency = 1 / step_length_s``).
+
+The same scenario and seed give the same layout as on SUMO
+(:func:`~pedrisk_sumo.scenario.generator.generate`), and the pedestrians move by
+the same pure :class:`~pedrisk_sumo.scenario.pedestrians.PedestrianCrowd`.
+:meth:`PedRiskStreetEnv.snapshot` is the world as a controller sees it, in the
+SUMO adapter's network coordinates. Nothing is registered with gymnasium here.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from highway_env import utils
+from highway_env.envs.common.abstract import AbstractEnv
+from highway_env.road.lane import LineType, StraightLane
+from highway_env.road.road import Road, RoadNetwork
+
+from pedrisk_sumo.config import ConfigError
+from pedrisk_sumo.core.geometry import Footprint
+from pedrisk_sumo.core.perception import Perception
+from pedrisk_sumo.core.snapshot import EgoView, PedestrianView, Snapshot, VehicleView
+from pedrisk_sumo.episode import nearest_pedestrian
+from pedrisk_sumo.highway.objects import EgoVehicle, ParkedCar, Pedestrian
+from pedrisk_sumo.highway.street import (
+    crosswalk_view,
+    from_highway,
+    network_xy,
+    road_view,
+    to_highway,
+)
+from pedrisk_sumo.scenario.generator import EpisodeLayout, generate
+from pedrisk_sumo.scenario.pedestrians import PedestrianCrowd, PedestrianPosition
+from pedrisk_sumo.scenario.spec import ScenarioSpec, load_scenario
+
+EGO_ID = "ego"
+#: Bound of the commanded acceleration [m/s^2]: the limit the SUMO adapter
+#: gives its vehicle types (``_TYPE_ACCEL_LIMIT``), far above anything a
+#: controller commands, so that neither backend clips a command.
+ACCELERATION_LIMIT_MPS2 = 15.0
+#: Layout seeds drawn when reset() is given none: SUMO's seed range.
+_SEED_BOUND = 2**31 - 1
+
+#: Reward weights; chosen here: progress at the speed limit earns 1 per step
+#: (about 110 per sc2 episode), a collision costs more than a whole episode's
+#: progress, a pedestrian within RISK_GAP_M and jerk cost a little per step.
+DEFAULT_REWARD_WEIGHTS = {"progress": 1.0, "jerk": -0.1, "risk": -1.0, "collision": -200.0}
+#: Clearance to the nearest pedestrian below which the risk term grows
+#: linearly from 0 to 1 [m]; chosen here: about one body width and a step.
+RISK_GAP_M = 2.0
+#: Jerk that counts as a full unit of discomfort [m/s^3]; chosen here: the
+#: jerk of an emergency brake ramp (8 m/s^2 in about 0.8 s).
+JERK_REFERENCE_MPS3 = 10.0
+
+
+@dataclass(frozen=True)
+class Annotation:
+    """What the renderer draws on top of the street for the current step."""
+
+    state: str | None = None  #: the controller's FSM state
+    perception: Perception | None = None  #: the visibility polygon to draw (None: computed)
+    diagnostics: dict = field(default_factory=dict)  #: Decision.diagnostics (risk, zones)
+    target: str | None = None  #: pedestrian yielded to / braked for
+
+
+def resolve_scenario(scenario) -> ScenarioSpec:
+    """A spec from a spec, a shipped name or a TOML path."""
+    return scenario if isinstance(scenario, ScenarioSpec) else load_scenario(scenario)
+
+
+def _steps_per_second(spec: ScenarioSpec) -> float:
+    return 1.0 / spec.simulation.step_length_s
+
+
+class PedRiskStreetEnv(AbstractEnv):
+    """The paper's street in highway-env: one episode of a scenario per reset.
+
+    ``reset(seed=s)`` lays out ``generate(spec, s)``;
+    ``reset(options={"layout": layout})`` lays out a given layout (the
+    :class:`~pedrisk_sumo.highway.world.HighwayStreetWorld` does that). The
+    action is one number in [-1, 1] mapped linearly to
+    [-ACCELERATION_LIMIT_MPS2, ACCELERATION_LIMIT_MPS2]; :meth:`action_for`
+    converts an acceleration. With ``move_pedestrians`` (the default) every
+    step first advances the pedestrians, exactly as
+    :func:`pedrisk_sumo.episode.drive` does; set it False when another loop
+    places them (:meth:`place_pedestrians`).
+    """
+
+    @classmethod
+    def default_config(cls) -> dict:
+        config = super().default_config()
+        config.update(
+            {
+                "scenario": "sc2",  #: a shipped name, a TOML path or a ScenarioSpec
+                "observation": {
+                    "type": "Kinematics",
+                    "vehicles_count": 24,  # chosen here: the ego and the nearest 23 actors
+                    "features": ["presence", "x", "y", "vx", "vy"],
+                    "include_obstacles": True,
+                },
+                "action": {
+                    "type": "ContinuousAction",
+                    "longitudinal": True,
+                    "lateral": False,
+                    "acceleration_range": [-ACCELERATION_LIMIT_MPS2, ACCELERATION_LIMIT_MPS2],
+                },
+                # Derived from the scenario: 1 / step_length_s [Hz] (one env
+                # step is one control step); other values are errors.
+                "simulation_frequency": None,
+                "policy_frequency": None,
+                "move_pedestrians": True,
+                "reward_weights": dict(DEFAULT_REWARD_WEIGHTS),
+                # The whole street in view: 96 m and both sidewalks (chosen here).
+                "screen_width": 1000,  #: [px]
+                "screen_height": 220,  #: [px]
+                "scaling": 9.8,  #: [px/m]
+                "centering_position": [0.5, 0.5],
+            }
+        )
+        return config
+
+    # -- configuration -------------------------------------------------------
+    def configure(self, config: dict | None) -> None:
+        """highway-env's configure, strict: unknown keys are errors."""
+        known = self.default_config()
+        for key in config or {}:
+            if key not in known:
+                close = difflib.get_close_matches(key, known, n=1)
+                hint = f"; did you mean {close[0]}?" if close else ""
+                raise ConfigError(f"{type(self).__name__} config: {key}: unknown key{hint}")
+        weights = (config or {}).get("reward_weights")
+        if weights is not None:
+            unknown = set(weights) - set(DEFAULT_REWARD_WEIGHTS)
+            if unknown:
+                raise ConfigError(
+                    f"reward_weights: unknown term(s) {', '.join(sorted(unknown))}; "
+                    f"valid: {', '.join(DEFAULT_REWARD_WEIGHTS)}"
+                )
+        super().configure(config)
+        self.spec = resolve_scenario(self.config["scenario"])
+        rate = _steps_per_second(self.spec)
+        for key in ("simulation_frequency", "policy_frequency"):
+            given = (config or {}).get(key)
+            if given is not None and not np.isclose(given, rate, rtol=0.0, atol=1e-9):
+                raise ConfigError(
+                    f"{key}: must be 1 / step_length_s = {rate:g} Hz for scenario "
+                    f"{self.spec.name} (one env step is one control step), got {given!r}"
+                )
+            self.config[key] = rate
+        self.config["reward_weights"] = {**DEFAULT_REWARD_WEIGHTS, **self.config["reward_weights"]}
+
+    # -- episode set-up -------------------------------------------------------
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        """gymnasium's reset; ``options`` may hold ``config`` and ``layout``."""
+        options = dict(options or {})
+        unknown = set(options) - {"config", "layout"}
+        if unknown:
+            raise ConfigError(f"reset options: unknown key(s) {', '.join(sorted(unknown))}")
+        self._requested_layout: EpisodeLayout | None = options.pop("layout", None)
+        self._requested_seed = seed
+        return super().reset(seed=seed, options=options or None)
+
+    def _reset(self) -> None:
+        spec = self.spec
+        layout = getattr(self, "_requested_layout", None)
+        if layout is None:
+            seed = getattr(self, "_requested_seed", None)
+            if seed is None:
+                seed = int(self.np_random.integers(_SEED_BOUND))
+            layout = generate(spec, seed)
+        elif layout.street != spec.street:
+            raise ValueError(
+                f"layout of scenario {layout.scenario} (seed {layout.seed}) has a different "
+                f"street than scenario {spec.name}"
+            )
+        self.layout = layout
+        self._road_view = road_view(spec.street)
+        self._crosswalks = (crosswalk_view(spec.street),)
+        self.road = Road(
+            network=self._street_network(),
+            np_random=self.np_random,
+            record_history=self.config["show_trajectories"],
+        )
+        street, parking = spec.street, spec.parking
+        self.parked_cars = []
+        for car in layout.parked:
+            x, y = network_xy(street, car.s_front - 0.5 * car.length, car.side * street.parking_lane_l_m)
+            obstacle = ParkedCar(self.road, car.id, to_highway(x, y), 0.0, car.length, car.width)
+            self.parked_cars.append(obstacle)
+        ego_spec = spec.ego
+        x, y = network_xy(street, ego_spec.start_s_m - 0.5 * ego_spec.length_m, 0.0)
+        ego = EgoVehicle(
+            self.road,
+            to_highway(x, y),
+            heading=0.0,
+            speed=ego_spec.start_speed_mps,
+            length=ego_spec.length_m,
+            width=ego_spec.width_m,
+        )
+        self.road.vehicles.append(ego)
+        self.vehicle = ego
+        self.crowd = PedestrianCrowd(
+            layout.pedestrians,
+            street,
+            spec.pedestrians.trigger_min_ego_speed_mps,
+            spec.pedestrians.radius_m,
+        )
+        radius = spec.pedestrians.radius_m
+        self.pedestrians = {}
+        for p in self.crowd.positions():
+            xy = to_highway(*network_xy(street, p.s, p.l))
+            self.pedestrians[p.id] = Pedestrian(self.road, p.id, xy, radius)
+        self.road.objects.extend([*self.parked_cars, *self.pedestrians.values()])
+        self._previous_acceleration = 0.0
+        self._jerk = 0.0
+        self._progress = 0.0
+        self.annotation: Annotation | None = None
+        self._snapshot = self._read_snapshot()
+
+    def _street_network(self) -> RoadNetwork:
+        """Parking lane, travel lane, parking lane, from the street's start to its end."""
+        street = self.spec.street
+        net = RoadNetwork()
+        c, s, n = LineType.CONTINUOUS_LINE, LineType.STRIPED, LineType.NONE
+        for l, lines in (  # noqa: E741 - l is the road frame's lateral offset
+            (street.parking_lane_l_m, (c, n)),  # left parking lane (top of the screen)
+            (0.0, (s, s)),  # the travel lane
+            (-street.parking_lane_l_m, (n, c)),  # right parking lane
+        ):
+            start = to_highway(*network_xy(street, 0.0, l))
+            end = to_highway(*network_xy(street, street.length_m, l))
+            lane = StraightLane(
+                start, end, street.lane_width_m, lines, speed_limit=street.speed_limit_mps
+            )
+            net.add_lane("start", "end", lane)
+        return net
+
+    # -- the world as a controller sees it -------------------------------------
+    @property
+    def dt(self) -> float:
+        return self.spec.simulation.step_length_s
+
+    @property
+    def snapshot(self) -> Snapshot:
+        """The world after the last reset or step."""
+        return self._snapshot
+
+    def _read_snapshot(self) -> Snapshot:
+        ego: EgoVehicle = self.vehicle
+        fx, fy = from_highway(*ego.front)
+        footprint = Footprint.from_front(fx, fy, -ego.heading, ego.LENGTH, ego.WIDTH)
+        s, _ = self._road_view.path.project(fx, fy)
+        ego_view = EgoView(EGO_ID, footprint, s, float(ego.speed), ego.realised_acceleration)
+        # Sorted by id, as SUMO lists its vehicles and persons.
+        vehicles = tuple(
+            VehicleView(
+                car.id,
+                Footprint(*from_highway(*car.position), -car.heading, car.LENGTH, car.WIDTH),
+                0.0,
+                True,
+            )
+            for car in sorted(self.parked_cars, key=lambda c: c.id)
+        )
+        pedestrians = []
+        for pid in sorted(self.pedestrians):
+            p = self.pedestrians[pid]
+            x, y = from_highway(*p.position)
+            vx, vy = from_highway(*p.velocity_xy)
+            pedestrians.append(PedestrianView(pid, x, y, vx, vy, p.radius))
+        return Snapshot(
+            time=round(self.steps * self.dt, 9),
+            step_length=self.dt,
+            ego=ego_view,
+            vehicles=vehicles,
+            pedestrians=tuple(pedestrians),
+            road=self._road_view,
+            crosswalks=self._crosswalks,
+        )
+
+    # -- commands ----------------------------------------------------------------
+    def action_for(self, acceleration: float) -> np.ndarray:
+        """The action that commands ``acceleration`` [m/s^2]."""
+        lo, hi = self.config["action"]["acceleration_range"]
+        return np.array([utils.lmap(acceleration, [lo, hi], [-1.0, 1.0])], dtype=np.float64)
+
+    def place_pedestrians(self, positions: Sequence[PedestrianPosition]) -> None:
+        """Put every pedestrian at its road-frame position for the next step."""
+        street = self.spec.street
+        for p in positions:
+            try:
+                body = self.pedestrians[p.id]
+            except KeyError:
+                raise ValueError(f"no pedestrian {p.id!r} in this episode") from None
+            body.place(*to_highway(*network_xy(street, p.s, p.l)), self.dt)
+
+    def annotate(self, annotation: Annotation | None) -> None:
+        """What the next render draws on top (the controller's state and risk)."""
+        self.annotation = annotation
+
+    def _simulate(self, action=None) -> None:
+        if self.config["move_pedestrians"]:
+            snap = self._snapshot
+            self.crowd.advance(
+                snap.time, self.dt, snap.ego.s, snap.ego.speed, snap.ego.footprint.length
+            )
+            self.place_pedestrians(self.crowd.positions())
+        s_before = self._snapshot.ego.s
+        super()._simulate(action)
+        self._snapshot = self._read_snapshot()
+        a = self._snapshot.ego.acceleration
+        self._jerk = (a - self._previous_acceleration) / self.dt
+        self._previous_acceleration = a
+        self._progress = self._snapshot.ego.s - s_before
+
+    # -- outcome -------------------------------------------------------------------
+    @property
+    def clearance(self) -> float:
+        """Clearance between the ego's outline and the nearest pedestrian's body [m]."""
+        return nearest_pedestrian(self._snapshot)[1]
+
+    @property
+    def collided(self) -> bool:
+        """A pedestrian hit by the project's rule (the ego's outline against the body)."""
+        return self.clearance < 0.0
+
+    @property
+    def finished(self) -> bool:
+        """The ego's front has left the street's end."""
+        return self._snapshot.ego.s >= self._snapshot.road.end_s
+
+    def _rewards(self, action) -> dict[str, float]:
+        road = self._snapshot.road
+        return {
+            "progress": self._progress / (road.speed_limit * self.dt),
+            "jerk": min(abs(self._jerk) / JERK_REFERENCE_MPS3, 1.0),
+            "risk": float(np.clip(1.0 - self.clearance / RISK_GAP_M, 0.0, 1.0)),
+            "collision": float(self.collided or self.vehicle.crashed),
+        }
+
+    def _reward(self, action) -> float:
+        weights = self.config["reward_weights"]
+        return float(sum(weights[k] * v for k, v in self._rewards(action).items()))
+
+    def _is_terminated(self) -> bool:
+        return self.collided or self.vehicle.crashed or self.finished
+
+    def _is_truncated(self) -> bool:
+        return self.steps >= self.spec.simulation.max_steps
+
+    def _info(self, obs, action=None) -> dict:
+        info = super()._info(obs, action)
+        info.update(
+            {
+                "seed": self.layout.seed,
+                "collision": self.collided,
+                "finished": self.finished,
+                "pedestrian_hit": any(p.hit for p in self.pedestrians.values()),
+                "s": self._snapshot.ego.s,
+            }
+        )
+        return info
+
+    # -- rendering -------------------------------------------------------------------
+    def render(self):
+        """highway-env's rendering, with the street, the visibility polygon and the risk on top."""
+        if self.render_mode is not None and self.viewer is None:
+            from pedrisk_sumo.highway.render import StreetViewer
+
+            self.viewer = StreetViewer(self)
+        return super().render()
