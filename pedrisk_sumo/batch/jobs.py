@@ -26,6 +26,9 @@ COLUMNS = (
     "n_parked", "n_pedestrians", "n_crossing",
 )  # fmt: skip
 ERROR_COLUMNS = ("scenario", "controller", "episode", "seed", "error", "traceback")
+#: ``Job.backend`` that runs the episode on highway-env instead of SUMO
+#: (``libsumo`` / ``traci``); SUMO's options (sumo_args, fcd_dir, net_file) do not apply.
+HIGHWAY_BACKEND = "highway"
 
 
 @dataclass(frozen=True)
@@ -88,6 +91,16 @@ def row_of(metrics: EpisodeMetrics, episode: int) -> dict:
 def run_job(job: Job) -> JobOutcome:
     """Run one episode; never raises: a failure becomes an errors.csv row."""
     try:
+        if job.backend == HIGHWAY_BACKEND:
+            from pedrisk_sumo.highway.world import run_highway_episode
+
+            result = run_highway_episode(
+                job.scenario,
+                make_controller(job.controller, job.controller_config),
+                job.seed,
+                controller_name=job.controller,
+            )
+            return JobOutcome(job.key, row_of(episode_metrics(result), job.episode), None)
         args: Sequence[str] = job.sumo_args
         if job.fcd_dir is not None:
             args = (*args, "--fcd-output", str(fcd_path(job.fcd_dir, job.controller, job.episode)))

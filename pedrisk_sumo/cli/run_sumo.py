@@ -15,6 +15,7 @@ import os
 import shlex
 import sys
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 from pedrisk_sumo.batch.executors import make_executor
@@ -56,8 +57,8 @@ def _int_at_least(minimum: int):
     return parse
 
 
-def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="run_sumo.py", description=__doc__.splitlines()[0])
+def add_run_arguments(p: argparse.ArgumentParser, default_out: str) -> None:
+    """The flags every backend's runner shares (scenario, episodes, controllers, output, ...)."""
     p.add_argument("--scenario", required=True, help="sc1, sc2, sc3, all, or a scenario TOML path")
     p.add_argument(
         "--episodes",
@@ -85,7 +86,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--dask", metavar="ADDRESS", help="run on an existing Dask cluster (scheduler address)"
     )
-    p.add_argument("--out", type=Path, help="output folder (default results/<scenario>/)")
+    p.add_argument("--out", type=Path, help=f"output folder (default {default_out})")
     p.add_argument("--resume", action="store_true", help="skip episodes already in --out")
     p.add_argument("--set", dest="assignments", action="append", default=[], metavar="KEY=VALUE",
                    help="override a configuration value (scenario.* or controller.*), repeatable")  # fmt: skip
@@ -95,6 +96,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--config", type=Path, help="controller configuration TOML (overrides the defaults)"
     )
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="run_sumo.py", description=__doc__.splitlines()[0])
+    add_run_arguments(p, "results/<scenario>/")
     p.add_argument(
         "--fcd", type=Path, metavar="DIR", help="keep SUMO's FCD trajectory of every episode here"
     )
@@ -103,8 +110,51 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--net", type=Path, help="check a street .net.xml before the run (must be readable)"
     )
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
     return p
+
+
+@dataclass(frozen=True)
+class RunPlan:
+    """What the shared flags ask for: controllers, scenarios, sweep points and their runs."""
+
+    names: list[str]
+    specs: list
+    points: tuple
+    runs: dict  #: (scenario name, sweep point index) -> RunConfig
+
+
+def plan_runs(args: argparse.Namespace) -> RunPlan:
+    """Check the shared flags; bad input raises UsageError, ConfigError or UnknownNameError."""
+    names = [c.strip() for c in args.controllers.split(",") if c.strip()]
+    if not names:
+        raise UsageError("--controllers: give at least one controller name")
+    for name in names:
+        make_controller(name)  # unknown names fail before anything runs
+    scenarios = list(scenario_names()) if args.scenario == "all" else [args.scenario]
+    specs = [load_scenario(s) for s in scenarios]
+    if args.config is not None:
+        from pedrisk_sumo.controllers.config import load_controller_config
+
+        controller_config = load_controller_config(args.config)
+    else:
+        controller_config = ControllerConfig()
+    assignments = [parse_assignment(a) for a in args.assignments]
+    points = load_sweep(args.sweep).points if args.sweep else ((),)
+    runs = {
+        (spec.name, k): apply_overrides(RunConfig(spec, controller_config), [*assignments, *point])
+        for spec in specs
+        for k, point in enumerate(points)
+    }
+    return RunPlan(names, specs, points, runs)
+
+
+def default_out_root(args: argparse.Namespace, plan: RunPlan, base: Path) -> Path:
+    """``base/<scenario>`` (or ``base/all``) unless --out is given."""
+    if args.out is not None:
+        return args.out
+    return base / (
+        args.scenario if args.scenario == "all" or len(plan.specs) > 1 else plan.specs[0].name
+    )
 
 
 def _versions() -> dict:
@@ -131,28 +181,7 @@ def _progress(total: int, quiet: bool, label: str):
 def main(argv: Sequence[str] | None = None) -> int:
     try:
         args = build_parser().parse_args(argv)
-        names = [c.strip() for c in args.controllers.split(",") if c.strip()]
-        if not names:
-            raise UsageError("--controllers: give at least one controller name")
-        for name in names:
-            make_controller(name)  # unknown names fail before anything runs
-        scenarios = list(scenario_names()) if args.scenario == "all" else [args.scenario]
-        specs = [load_scenario(s) for s in scenarios]
-        if args.config is not None:
-            from pedrisk_sumo.controllers.config import load_controller_config
-
-            controller_config = load_controller_config(args.config)
-        else:
-            controller_config = ControllerConfig()
-        assignments = [parse_assignment(a) for a in args.assignments]
-        points = load_sweep(args.sweep).points if args.sweep else ((),)
-        runs = {
-            (spec.name, k): apply_overrides(
-                RunConfig(spec, controller_config), [*assignments, *point]
-            )
-            for spec in specs
-            for k, point in enumerate(points)
-        }
+        plan = plan_runs(args)
         if args.net is not None:
             check_net_file(args.net)
         try:
@@ -163,31 +192,44 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"run_sumo.py: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
 
-    out_root = args.out or (
-        Path("results")
-        / (args.scenario if args.scenario == "all" or len(specs) > 1 else specs[0].name)
+    net = str(args.net.resolve()) if args.net is not None else None
+
+    def evaluation(run, scenario: str, k: int) -> Evaluation:
+        fcd = (
+            None
+            if args.fcd is None
+            else str(args.fcd / scenario / (f"point_{k:03d}" if len(plan.points) > 1 else ""))
+        )
+        return Evaluation(
+            run, tuple(plan.names), args.episodes, args.seed, args.backend, sumo_args, fcd, net
+        )
+
+    return run_plan(
+        "run_sumo.py",
+        args,
+        plan,
+        default_out_root(args, plan, Path("results")),
+        evaluation,
+        _versions(),
     )
+
+
+def run_plan(prog: str, args, plan: RunPlan, out_root: Path, evaluation, versions: dict) -> int:
+    """Run every evaluation of ``plan`` (``evaluation(run, scenario, k)`` makes each one),
+    write the reports and print the tables; returns the exit status."""
+    names, points, runs = plan.names, plan.points, plan.runs
     total = len(runs) * len(names) * args.episodes
     bar, tick = _progress(total, args.quiet, "episodes")
     executor = make_executor(args.workers, args.dask)
     failures, tables, sweep_rows = 0, [], []
-    versions = _versions()
     try:
         for (scenario, k), run in runs.items():
             out = out_root
-            if len(specs) > 1:
+            if len(plan.specs) > 1:
                 out = out / scenario
             if len(points) > 1:
                 out = out / f"point_{k:03d}"
-            fcd = (
-                None
-                if args.fcd is None
-                else str(args.fcd / scenario / (f"point_{k:03d}" if len(points) > 1 else ""))
-            )
-            net = str(args.net.resolve()) if args.net is not None else None
-            ev = Evaluation(
-                run, tuple(names), args.episodes, args.seed, args.backend, sumo_args, fcd, net
-            )
+            ev = evaluation(run, scenario, k)
             result = evaluate(
                 ev, out, executor, resume=args.resume, progress=tick, versions=versions
             )
@@ -203,11 +245,11 @@ def main(argv: Sequence[str] | None = None) -> int:
                 s = result.summary["controllers"][c]
                 sweep_rows.append((scenario, k, dict(points[k]), c, s))
     except OutputDirError as exc:
-        print(f"run_sumo.py: error: {exc}", file=sys.stderr)
+        print(f"{prog}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
         print(
-            "run_sumo.py: interrupted; finished episodes are in episodes.csv, --resume completes the run",
+            f"{prog}: interrupted; finished episodes are in episodes.csv, --resume completes the run",
             file=sys.stderr,
         )
         return 130
@@ -223,7 +265,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             _write_sweep_table(out_root / "sweep.csv", sweep_rows)
     print(combined)
     if failures:
-        print(f"run_sumo.py: {failures} episode(s) failed; see errors.csv", file=sys.stderr)
+        print(f"{prog}: {failures} episode(s) failed; see errors.csv", file=sys.stderr)
         return EXIT_EPISODE_ERRORS
     return EXIT_OK
 

@@ -193,10 +193,12 @@ class PedRiskStreetEnv(AbstractEnv):
             np_random=self.np_random,
             record_history=self.config["show_trajectories"],
         )
-        street, parking = spec.street, spec.parking
+        street = spec.street
         self.parked_cars = []
         for car in layout.parked:
-            x, y = network_xy(street, car.s_front - 0.5 * car.length, car.side * street.parking_lane_l_m)
+            x, y = network_xy(
+                street, car.s_front - 0.5 * car.length, car.side * street.parking_lane_l_m
+            )
             obstacle = ParkedCar(self.road, car.id, to_highway(x, y), 0.0, car.length, car.width)
             self.parked_cars.append(obstacle)
         ego_spec = spec.ego
@@ -256,6 +258,14 @@ class PedRiskStreetEnv(AbstractEnv):
     def snapshot(self) -> Snapshot:
         """The world after the last reset or step."""
         return self._snapshot
+
+    @property
+    def ego_state(self) -> np.ndarray:
+        """(s [m], l [m], speed [m/s], acceleration [m/s^2]) of the ego: a small
+        observation for ``{"type": "AttributesObservation", "attributes": ["ego_state"]}``."""
+        ego = self._snapshot.ego
+        _, lateral = self._snapshot.road.path.project(*ego.footprint.front)
+        return np.array([ego.s, lateral, ego.speed, ego.acceleration])
 
     def _read_snapshot(self) -> Snapshot:
         ego: EgoVehicle = self.vehicle

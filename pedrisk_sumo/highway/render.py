@@ -95,7 +95,10 @@ class StreetViewer(EnvViewer):
     # -- pieces ----------------------------------------------------------------
     def _rect(self, surface: WorldSurface, s0: float, s1: float, l0: float, l1: float, color):
         street = self.env.spec.street
-        corners = [to_highway(*network_xy(street, s, l)) for s, l in ((s0, l0), (s1, l0), (s1, l1), (s0, l1))]
+        corners = [
+            to_highway(*network_xy(street, s, lat))
+            for s, lat in ((s0, l0), (s1, l0), (s1, l1), (s0, l1))
+        ]
         pygame.draw.polygon(surface, color, [surface.vec2pix(c) for c in corners])
 
     def _draw_street(self, surface: WorldSurface) -> None:

@@ -57,5 +57,5 @@ def crosswalk_view(street: StreetGeometry) -> CrosswalkView:
     k = street.kerb_l_m
     corners = ((s1, k), (s1, -k), (s0, -k), (s0, k))
     return CrosswalkView(
-        CROSSWALK_ID, s0, s1, tuple(network_xy(street, s, l) for s, l in corners)
+        CROSSWALK_ID, s0, s1, tuple(network_xy(street, s, lat) for s, lat in corners)
     )

@@ -27,9 +27,16 @@ from pedrisk_sumo.scenario.spec import ScenarioSpec
 
 
 def make_env(spec: ScenarioSpec, render_mode: str | None = None) -> PedRiskStreetEnv:
-    """An environment for :class:`HighwayStreetWorld`: the loop places the pedestrians."""
+    """An environment for :class:`HighwayStreetWorld`: the loop places the pedestrians,
+    and the observation is the ego's state only (the controller reads snapshots;
+    highway-env's Kinematics observation would cost more than the controller)."""
     return PedRiskStreetEnv(
-        {"scenario": spec, "move_pedestrians": False}, render_mode=render_mode
+        {
+            "scenario": spec,
+            "move_pedestrians": False,
+            "observation": {"type": "AttributesObservation", "attributes": ["ego_state"]},
+        },
+        render_mode=render_mode,
     )
 
 
