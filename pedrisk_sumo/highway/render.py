@@ -42,6 +42,8 @@ STATE_COLORS = {
     fsm.YIELDING: (120, 120, 255),
     fsm.EMERGENCY: (255, 40, 40),
 }
+#: Smallest drawn pedestrian radius [px]; chosen here: a 0.25 m body is 2 px at the default scale.
+MIN_PEDESTRIAN_PX = 4
 #: Height of the risk-zone band drawn on the travel lane [m]; chosen here.
 ZONE_BAND_M = 0.6
 
@@ -84,8 +86,10 @@ class StreetViewer(EnvViewer):
         for car in env.parked_cars:
             VehicleGraphics.display(car, surface, offscreen=self.offscreen)
         for p in env.pedestrians.values():
-            radius = max(surface.pix(p.radius), 2)
-            pygame.draw.circle(surface, PEDESTRIAN_COLOR, surface.vec2pix(p.position), radius)
+            centre = surface.vec2pix(p.position)
+            radius = max(surface.pix(p.radius), MIN_PEDESTRIAN_PX)
+            pygame.draw.circle(surface, PEDESTRIAN_COLOR, centre, radius)
+            pygame.draw.circle(surface, (40, 40, 40), centre, radius, 1)
         VehicleGraphics.display(env.vehicle, surface, offscreen=self.offscreen)
         self._draw_text(surface, annotation)
         if not self.offscreen:
