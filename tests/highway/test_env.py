@@ -1,0 +1,127 @@
+"""The highway-env environment: highway-env's conventions, the street's actors, rendering."""
+
+import numpy as np
+import pytest
+from gymnasium import spaces
+
+from pedrisk_sumo.config import ConfigError
+from pedrisk_sumo.highway.env import PedRiskStreetEnv
+from pedrisk_sumo.highway.objects import ParkedCar, Pedestrian
+from pedrisk_sumo.scenario.pedestrians import PedestrianPosition
+from pedrisk_sumo.scenario.spec import load_scenario
+
+SC2 = load_scenario("sc2")
+
+
+def test_reset_and_step_follow_gymnasium_and_highway_env():
+    env = PedRiskStreetEnv({"scenario": "sc2"})
+    obs, info = env.reset(seed=11)
+    assert env.observation_space.contains(obs.astype(env.observation_space.dtype))
+    assert isinstance(env.action_space, spaces.Box) and env.action_space.shape == (1,)
+    assert env.config["simulation_frequency"] == env.config["policy_frequency"] == 10.0
+    obs, reward, terminated, truncated, info = env.step(env.action_for(0.0))
+    assert obs.shape == env.observation_space.shape
+    assert isinstance(reward, float) and terminated is False and truncated is False
+    assert set(info["rewards"]) == {"progress", "jerk", "risk", "collision"}
+    assert info["rewards"]["progress"] == pytest.approx(1.0)  # one step at the speed limit
+    assert env.snapshot.time == pytest.approx(0.1)
+
+
+def test_the_same_seed_gives_the_same_episode():
+    def run(seed):
+        env = PedRiskStreetEnv({"scenario": "sc2"})
+        env.reset(seed=seed)
+        for _ in range(30):
+            env.step(env.action_for(-0.5))
+        return env.snapshot
+
+    assert run(4) == run(4)
+    assert run(4).pedestrians != run(5).pedestrians
+
+
+def test_parked_cars_and_pedestrians_are_road_objects_where_the_layout_put_them():
+    env = PedRiskStreetEnv({"scenario": "sc2"})
+    env.reset(seed=5)
+    layout, snap = env.layout, env.snapshot
+    cars = [o for o in env.road.objects if isinstance(o, ParkedCar)]
+    walkers = [o for o in env.road.objects if isinstance(o, Pedestrian)]
+    assert len(cars) == len(layout.parked) > 0 and all(c.solid for c in cars)
+    assert len(walkers) == len(layout.pedestrians) > 0 and not any(p.solid for p in walkers)
+    by_id = {v.id: v for v in snap.vehicles}
+    for car in layout.parked:
+        s, lat = snap.road.path.project(*by_id[car.id].footprint.front)
+        assert (s, lat) == pytest.approx((car.s_front, car.side * SC2.street.parking_lane_l_m))
+    for plan in layout.pedestrians:
+        (view,) = [p for p in snap.pedestrians if p.id == plan.id]
+        assert snap.road.path.project(view.x, view.y) == pytest.approx((plan.s, plan.l))
+    # Right-handed snapshot: right-side cars (l < 0) have lower y than the travel lane.
+    right = [by_id[c.id] for c in layout.parked if c.side < 0]
+    assert all(v.footprint.y < snap.ego.footprint.y for v in right)
+
+
+def test_pedestrians_walk_by_the_crowd_model_when_the_env_moves_them():
+    env = PedRiskStreetEnv({"scenario": "sc2"})
+    env.reset(seed=5)
+    before = {p.id: (p.x, p.y) for p in env.snapshot.pedestrians}
+    for _ in range(20):
+        env.step(env.action_for(0.0))
+    moved = [p for p in env.snapshot.pedestrians if (p.x, p.y) != before[p.id]]
+    walkers = [p for p in env.layout.pedestrians if not p.crosses]
+    assert len(moved) >= len(walkers) > 0  # sidewalk walkers walk from the first step
+
+
+def test_a_pedestrian_hit_terminates_the_episode():
+    env = PedRiskStreetEnv({"scenario": "sc2", "move_pedestrians": False})
+    env.reset(seed=5)
+    pid = env.layout.pedestrians[0].id
+    front = env.snapshot.ego.s
+    env.place_pedestrians([PedestrianPosition(pid, front + 0.4, 0.0)])  # 0.15 m ahead, in the lane
+    _, reward, terminated, truncated, info = env.step(env.action_for(0.0))
+    assert terminated and not truncated
+    assert info["collision"] and info["rewards"]["collision"] == 1.0 and reward < -100
+    assert info["pedestrian_hit"]  # highway-env's own collision check agrees
+
+
+def test_the_episode_is_truncated_at_the_time_limit():
+    env = PedRiskStreetEnv({"scenario": "sc2", "move_pedestrians": False})
+    env.reset(seed=5)
+    steps, truncated = 0, False
+    while env.snapshot.ego.speed > 0.0:  # brake to a stop, then wait
+        env.step(env.action_for(-5.0))
+        steps += 1
+    while not truncated:
+        _, _, terminated, truncated, _ = env.step(env.action_for(0.0))
+        steps += 1
+        assert not terminated
+    assert steps == SC2.simulation.max_steps
+
+
+def test_render_returns_an_rgb_image_of_the_street():
+    env = PedRiskStreetEnv({"scenario": "sc2"}, render_mode="rgb_array")
+    env.reset(seed=5)
+    env.step(env.action_for(0.0))
+    frame = env.render()
+    env.close()
+    assert frame.dtype == np.uint8
+    assert frame.shape == (env.config["screen_height"], env.config["screen_width"], 3)
+    assert len(np.unique(frame.reshape(-1, 3), axis=0)) > 10  # street, cars, overlay
+
+
+@pytest.mark.parametrize(
+    ("config", "message"),
+    [
+        ({"scenaro": "sc2"}, "did you mean scenario"),
+        ({"simulation_frequency": 15}, "must be 1 / step_length_s"),
+        ({"reward_weights": {"speed": 1.0}}, "unknown term"),
+        ({"scenario": "sc9"}, "unknown scenario"),
+    ],
+)
+def test_bad_configuration_is_an_error_that_names_it(config, message):
+    with pytest.raises((ConfigError, KeyError), match=message):
+        PedRiskStreetEnv(config)
+
+
+def test_unknown_reset_options_are_errors():
+    env = PedRiskStreetEnv({"scenario": "sc1"})
+    with pytest.raises(ConfigError, match="laoyut"):
+        env.reset(options={"laoyut": None})
