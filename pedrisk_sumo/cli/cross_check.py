@@ -33,7 +33,7 @@ ROW_COLUMNS = (
     "comparison", "seed", "episode", "sumo_outcome", "highway_outcome", "outcome_agrees",
     "collision_agrees", "sequence_agrees", "step_agreement", "sumo_end_time_s",
     "highway_end_time_s", "first_state_difference", "first_position_difference",
-    "sumo_sequence", "highway_sequence",
+    "sumo_misplacement_m", "highway_misplacement_m", "sumo_sequence", "highway_sequence",
 )  # fmt: skip
 
 
@@ -137,14 +137,18 @@ def format_summary(summary: dict, by_name: dict) -> str:
         f"## Cross-check {summary['scenario']}, {summary['controller']}, "
         f"{summary['episodes']} seeds (base {summary['seed']})",
         "",
-        "| comparison | outcome | collision | FSM sequence | per-step state | collisions (SUMO/hw) | finishes (SUMO/hw) |",
-        "|---|---|---|---|---|---|---|",
+        "| comparison | outcome | collision | FSM sequence | per-step state | collisions (SUMO/hw) "
+        "| finishes (SUMO/hw) | pedestrians misplaced (SUMO/hw) | sequence differences with SUMO misplacing |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for name, a in summary["agreement"].items():
         lines.append(
             f"| {name} | {a['outcome']:.1%} | {a['collision']:.1%} | {a['sequence']:.1%} | "
             f"{a['step']:.1%} | {a['sumo_collisions']}/{a['highway_collisions']} | "
-            f"{a['sumo_finishes']}/{a['highway_finishes']} |"
+            f"{a['sumo_finishes']}/{a['highway_finishes']} | "
+            f"{a['sumo_misplaced']}/{a['highway_misplaced']} | "
+            f"{a['sequence_differences_misplaced']} of "
+            f"{round((1 - a['sequence']) * a['episodes'])} |"
         )
     differing = [p for p in by_name.get("as_is", []) if not p.outcome_agrees]
     if differing:

@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import dataclasses
 import itertools
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -66,6 +67,10 @@ class PairComparison:
     step_agreement: float  #: fraction of steps (over the longer episode) in the same state
     first_state_difference: int | None  #: first step index whose state differs
     first_position_difference: int | None  #: first step whose ego positions differ by > 1 cm
+    #: largest distance between where the loop placed a pedestrian and where the
+    #: backend's next snapshot shows it, over the episode [m] (NaN: not measured)
+    sumo_misplacement_m: float = math.nan
+    highway_misplacement_m: float = math.nan
 
     @property
     def outcome_agrees(self) -> bool:
@@ -92,6 +97,8 @@ class PairComparison:
             "highway_end_time_s": self.highway_end_time,
             "first_state_difference": self.first_state_difference,
             "first_position_difference": self.first_position_difference,
+            "sumo_misplacement_m": round(self.sumo_misplacement_m, 6),
+            "highway_misplacement_m": round(self.highway_misplacement_m, 6),
             "sumo_sequence": " > ".join(self.sumo_sequence),
             "highway_sequence": " > ".join(self.highway_sequence),
         }
@@ -102,7 +109,12 @@ class PairComparison:
 POSITION_TOLERANCE_M = 0.01
 
 
-def compare(sumo: EpisodeResult, highway: EpisodeResult) -> PairComparison:
+def compare(
+    sumo: EpisodeResult,
+    highway: EpisodeResult,
+    sumo_misplacement_m: float = math.nan,
+    highway_misplacement_m: float = math.nan,
+) -> PairComparison:
     """How far one seed's two episodes agree (see the module docstring)."""
     if sumo.seed != highway.seed:
         raise ValueError(f"different seeds: {sumo.seed} and {highway.seed}")
@@ -133,6 +145,8 @@ def compare(sumo: EpisodeResult, highway: EpisodeResult) -> PairComparison:
         step_agreement=agreement,
         first_state_difference=first_state,
         first_position_difference=first_pos,
+        sumo_misplacement_m=sumo_misplacement_m,
+        highway_misplacement_m=highway_misplacement_m,
     )
 
 
@@ -149,6 +163,12 @@ class Agreement:
     highway_collisions: int
     sumo_finishes: int
     highway_finishes: int
+    #: episodes in which a backend showed a pedestrian > POSITION_TOLERANCE_M
+    #: away from where the loop placed it
+    sumo_misplaced: int
+    highway_misplaced: int
+    #: of the episodes with different FSM sequences, those SUMO misplaced a pedestrian in
+    sequence_differences_misplaced: int
 
     @staticmethod
     def of(pairs: Sequence[PairComparison]) -> Agreement:
@@ -165,7 +185,41 @@ class Agreement:
             highway_collisions=sum(p.highway_outcome == "collision" for p in pairs),
             sumo_finishes=sum(p.sumo_outcome == "finished" for p in pairs),
             highway_finishes=sum(p.highway_outcome == "finished" for p in pairs),
+            sumo_misplaced=sum(p.sumo_misplacement_m > POSITION_TOLERANCE_M for p in pairs),
+            highway_misplaced=sum(p.highway_misplacement_m > POSITION_TOLERANCE_M for p in pairs),
+            sequence_differences_misplaced=sum(
+                not p.sequence_agrees and p.sumo_misplacement_m > POSITION_TOLERANCE_M
+                for p in pairs
+            ),
         )
+
+
+class PlacementAudit:
+    """Wraps a world: how far its snapshots show the pedestrians from where the loop put them."""
+
+    def __init__(self, world) -> None:
+        self._world = world
+        self._street = None
+        self._placed: dict[str, tuple[float, float]] = {}
+        self.max_error_m = 0.0  #: [m]
+
+    def reset(self, layout: EpisodeLayout) -> Snapshot:
+        self._street, self._placed, self.max_error_m = layout.street, {}, 0.0
+        return self._world.reset(layout)
+
+    def apply(self, acceleration: float) -> None:
+        self._world.apply(acceleration)
+
+    def move_pedestrians(self, positions) -> None:
+        self._placed = {p.id: network_xy(self._street, p.s, p.l) for p in positions}
+        self._world.move_pedestrians(positions)
+
+    def step(self) -> Snapshot | None:
+        snap = self._world.step()
+        for p in snap.pedestrians if snap is not None else ():
+            x, y = self._placed[p.id]
+            self.max_error_m = max(self.max_error_m, math.hypot(p.x - x, p.y - y))
+        return snap
 
 
 class PlacedAtResetSumoWorld:
@@ -227,14 +281,17 @@ def run_sumo(
     session,
     *,
     fix_sumo_first_snapshot: bool = False,
-) -> EpisodeResult:
-    """One episode on SUMO through ``session`` (optionally with the first snapshot fixed)."""
+) -> tuple[EpisodeResult, float]:
+    """One episode on SUMO through ``session`` (optionally with the first snapshot
+    fixed): the result and the largest pedestrian misplacement [m]."""
     from pedrisk_sumo.sumo.world import SumoStreetWorld
 
     world = SumoStreetWorld(session, spec)
     if fix_sumo_first_snapshot:
         world = PlacedAtResetSumoWorld(world)
-    return drive(world, generate(spec, seed), spec, make_controller(controller), controller)
+    audit = PlacementAudit(world)
+    result = drive(audit, generate(spec, seed), spec, make_controller(controller), controller)
+    return result, audit.max_error_m
 
 
 def run_highway(
@@ -244,17 +301,19 @@ def run_highway(
     env: PedRiskStreetEnv | None = None,
     *,
     sumo_speed_limit: bool = False,
-) -> EpisodeResult:
-    """One episode on highway-env (optionally with SUMO's rounded speed limit); ``env``
-    (from :func:`~pedrisk_sumo.highway.world.make_env`) is reused when it fits."""
+) -> tuple[EpisodeResult, float]:
+    """One episode on highway-env (optionally with SUMO's rounded speed limit): the
+    result and the largest pedestrian misplacement [m]; ``env`` (from
+    :func:`~pedrisk_sumo.highway.world.make_env`) is reused when it fits."""
     if sumo_speed_limit:
         spec = sumo_rounded_street(spec)
     own = env is None or env.spec != spec
     if own:
         env = make_env(spec)
     try:
-        world = HighwayStreetWorld(env)
-        return drive(world, generate(spec, seed), spec, make_controller(controller), controller)
+        audit = PlacementAudit(HighwayStreetWorld(env))
+        result = drive(audit, generate(spec, seed), spec, make_controller(controller), controller)
+        return result, audit.max_error_m
     finally:
         if own:
             env.close()
@@ -277,8 +336,8 @@ def cross_check_seed(
     """Run one seed on both backends and compare; ``explain`` adds the comparisons
     with the known differences removed (four episodes instead of two)."""
     names = list(COMPARISONS) if explain else ["as_is"]
-    sumo: dict[bool, EpisodeResult] = {}
-    highway: dict[bool, EpisodeResult] = {}
+    sumo: dict[bool, tuple[EpisodeResult, float]] = {}
+    highway: dict[bool, tuple[EpisodeResult, float]] = {}
     out = {}
     for name in names:
         fixed, rounded = COMPARISONS[name]
@@ -286,5 +345,6 @@ def cross_check_seed(
             sumo[fixed] = run_sumo(spec, controller, seed, session, fix_sumo_first_snapshot=fixed)
         if rounded not in highway:
             highway[rounded] = run_highway(spec, controller, seed, sumo_speed_limit=rounded)
-        out[name] = compare(sumo[fixed], highway[rounded])
+        (a, a_err), (b, b_err) = sumo[fixed], highway[rounded]
+        out[name] = compare(a, b, a_err, b_err)
     return out

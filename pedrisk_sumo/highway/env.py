@@ -50,6 +50,11 @@ EGO_ID = "ego"
 #: gives its vehicle types (``_TYPE_ACCEL_LIMIT``), far above anything a
 #: controller commands, so that neither backend clips a command.
 ACCELERATION_LIMIT_MPS2 = 15.0
+#: The ego has left the street once its front is this close to the end [m]:
+#: SUMO's POSITION_EPS, with which SUMO lets a vehicle arrive
+#: (``MSVehicle::hasArrived``: position > arrival position - POSITION_EPS), so
+#: that both backends end an episode at the same step.
+ARRIVAL_TOLERANCE_M = 0.1
 #: Layout seeds drawn when reset() is given none: SUMO's seed range.
 _SEED_BOUND = 2**31 - 1
 
@@ -347,8 +352,8 @@ class PedRiskStreetEnv(AbstractEnv):
 
     @property
     def finished(self) -> bool:
-        """The ego's front has left the street's end."""
-        return self._snapshot.ego.s >= self._snapshot.road.end_s
+        """The ego's front has reached the street's end (within SUMO's arrival tolerance)."""
+        return self._snapshot.ego.s > self._snapshot.road.end_s - ARRIVAL_TOLERANCE_M
 
     def _rewards(self, action) -> dict[str, float]:
         road = self._snapshot.road

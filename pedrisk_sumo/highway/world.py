@@ -64,7 +64,8 @@ class HighwayStreetWorld:
         self.env.place_pedestrians(positions)
 
     def step(self) -> Snapshot | None:
-        """One env step; None once the ego's front has left the street (SUMO's arrival)."""
+        """One env step; None once the ego has left the street (SUMO's arrival rule,
+        :data:`~pedrisk_sumo.highway.env.ARRIVAL_TOLERANCE_M`)."""
         self.env.step(self._action)
         return None if self.env.finished else self.env.snapshot
 
