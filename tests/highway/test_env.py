@@ -1,5 +1,7 @@
 """The highway-env environment: highway-env's conventions, the street's actors, rendering."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from gymnasium import spaces
@@ -83,7 +85,10 @@ def test_a_pedestrian_hit_terminates_the_episode():
 
 
 def test_the_episode_is_truncated_at_the_time_limit():
-    env = PedRiskStreetEnv({"scenario": "sc2", "move_pedestrians": False})
+    short = dataclasses.replace(
+        SC2, simulation=dataclasses.replace(SC2.simulation, time_limit_s=12.0)
+    )
+    env = PedRiskStreetEnv({"scenario": short, "move_pedestrians": False})
     env.reset(seed=5)
     steps, truncated = 0, False
     while env.snapshot.ego.speed > 0.0:  # brake to a stop, then wait
@@ -93,7 +98,7 @@ def test_the_episode_is_truncated_at_the_time_limit():
         _, _, terminated, truncated, _ = env.step(env.action_for(0.0))
         steps += 1
         assert not terminated
-    assert steps == SC2.simulation.max_steps
+    assert steps == short.simulation.max_steps == 120
 
 
 def test_render_returns_an_rgb_image_of_the_street():

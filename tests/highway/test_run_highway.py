@@ -31,7 +31,12 @@ def test_output_contract(tmp_path, capsys):
     assert json.loads((out / "run.json").read_text())["backend"] == "highway"
     table = (out / "table.md").read_text()
     assert "mt1" in table and table.strip() in capsys.readouterr().out
-    for fig in ("mt1_yields.png", "mt3_finishes.png", "mt4_ebrake.png", "safety_vs_travel_time.png"):
+    for fig in (
+        "mt1_yields.png",
+        "mt3_finishes.png",
+        "mt4_ebrake.png",
+        "safety_vs_travel_time.png",
+    ):
         assert (out / fig).stat().st_size > 1000
     # an existing output folder is refused without --resume, and kept
     assert main(argv) == 2
@@ -62,7 +67,9 @@ def test_record_mp4(tmp_path):
 def test_mp4_without_the_encoder_is_one_line_and_exit_2(tmp_path, capsys, monkeypatch):
     real = importlib.util.find_spec
     monkeypatch.setattr(
-        importlib.util, "find_spec", lambda name, *a: None if name == "imageio_ffmpeg" else real(name, *a)
+        importlib.util,
+        "find_spec",
+        lambda name, *a: None if name == "imageio_ffmpeg" else real(name, *a),
     )
     out = tmp_path / "r"
     code = main(["--scenario", "sc1", "--episodes", "1", "--out", str(out), "--record", "x.mp4"])

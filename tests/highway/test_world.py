@@ -37,7 +37,9 @@ def test_constant_acceleration_gives_the_closed_form_of_sumos_euler_update(accel
         snap = world.step()
         # v_k = v0 + k a dt; s_k = s0 + dt * sum_{i=1..k} v_i (position moved with the new speed)
         assert snap.ego.speed == pytest.approx(v0 + k * accel * DT, abs=1e-9)
-        assert snap.ego.s == pytest.approx(s0 + k * DT * v0 + accel * DT**2 * k * (k + 1) / 2, abs=1e-9)
+        assert snap.ego.s == pytest.approx(
+            s0 + k * DT * v0 + accel * DT**2 * k * (k + 1) / 2, abs=1e-9
+        )
         assert snap.ego.acceleration == pytest.approx(accel, abs=1e-9)
 
 
@@ -162,4 +164,6 @@ def test_a_pedestrian_in_the_lane_is_hit_by_a_blind_ego_at_the_same_step_as_on_s
 def test_every_controller_runs_unchanged_on_highway_env(name):
     result = run_highway_episode("sc1", name, seed=2)
     assert result.controller == name and result.outcome in (FINISHED, COLLISION, "timeout")
-    assert result.steps and result.n_pedestrians == len(generate(load_scenario("sc1"), 2).pedestrians)
+    assert result.steps and result.n_pedestrians == len(
+        generate(load_scenario("sc1"), 2).pedestrians
+    )

@@ -1,0 +1,67 @@
+"""Cross-backend agreement: the same seeds on SUMO and highway-env.
+
+"Large majority" is taken as at least 80 % of the seeds (chosen here, before
+measuring). The FSM state sequences are compared with SUMO's known artefacts
+removed (its first snapshot's pedestrians, its two-decimal speed limit; see
+pedrisk_sumo/highway/cross_check.py and docs/highway.md): with them, the
+sequences of the two backends agree on fewer than half of the sc2 seeds.
+"""
+
+import pytest
+
+from pedrisk_sumo.core.record import FINISHED, EpisodeResult, StepRecord
+from pedrisk_sumo.highway.cross_check import Agreement, compare, compress, cross_check_seed
+from pedrisk_sumo.scenario.spec import load_scenario
+from pedrisk_sumo.seeding import episode_seed
+
+LARGE_MAJORITY = 0.8
+
+
+def _result(states, seed=1):
+    steps = tuple(
+        StepRecord(0.1 * (k + 1), float(k), 1.0, 0.0, 0.0, s, False, None, 1.0)
+        for k, s in enumerate(states)
+    )
+    return EpisodeResult("sc", "c", seed, FINISHED, None, 0.1 * len(states), 0.1, steps, 0, 0, 0)
+
+
+def test_compress_collapses_runs():
+    assert compress(["a", "a", "b", "b", "a", "c", "c"]) == ("a", "b", "a", "c")
+    assert compress([]) == ()
+
+
+def test_compare_counts_steps_past_the_shorter_episode_as_disagreement():
+    pair = compare(_result(["n", "n", "s", "s"]), _result(["n", "n", "s", "s", "s"]))
+    assert pair.sequence_agrees and pair.outcome_agrees
+    assert pair.step_agreement == pytest.approx(4 / 5)
+    assert pair.first_state_difference == 4
+    other = compare(_result(["n", "y", "n"]), _result(["n", "n", "n"]))
+    assert not other.sequence_agrees and other.step_agreement == pytest.approx(2 / 3)
+    assert other.first_state_difference == 1
+    with pytest.raises(ValueError, match="different seeds"):
+        compare(_result(["n"], seed=1), _result(["n"], seed=2))
+
+
+def _check(spec, episodes, libsumo_session):
+    pairs = [
+        cross_check_seed(spec, "proposed", episode_seed(0, i), libsumo_session, explain=True)
+        for i in range(episodes)
+    ]
+    as_is = Agreement.of([p["as_is"] for p in pairs])
+    removed = Agreement.of([p["both_removed"] for p in pairs])
+    assert as_is.outcome >= LARGE_MAJORITY and as_is.collision >= LARGE_MAJORITY
+    assert as_is.step >= LARGE_MAJORITY
+    assert removed.sequence >= LARGE_MAJORITY and removed.step >= LARGE_MAJORITY
+    assert as_is.highway_misplaced == 0  # highway-env shows every pedestrian where it was put
+    return as_is, removed
+
+
+def test_backends_agree_on_ten_sc1_seeds(libsumo_session):
+    _check(load_scenario("sc1"), 10, libsumo_session)
+
+
+@pytest.mark.slow
+def test_backends_agree_on_a_hundred_sc2_seeds(libsumo_session):
+    as_is, removed = _check(load_scenario("sc2"), 100, libsumo_session)
+    # What is left differs only where SUMO showed a pedestrian off its placed position.
+    assert removed.sequence_differences_misplaced == round((1 - removed.sequence) * 100)
