@@ -11,19 +11,22 @@ model; :func:`compare` then says whether they agree on
   longer episode, at which both are in the same state (steps past the end of
   the shorter episode count as disagreement).
 
-Known sources of difference, each of which :func:`run_pair` can switch off to
-measure its share (``docs/highway.md`` has the numbers):
+Known sources of difference, all on the SUMO side; :func:`run_sumo` and
+:func:`run_highway` switch the first two off to measure their share
+(:data:`COMPARISONS`; ``docs/highway.md`` has the numbers):
 
-- ``sumo_first_snapshot``: the SUMO adapter's first snapshot shows the
-  pedestrians where SUMO inserted them (on the sidewalk lane, at the plan's
-  position along it), not at the plan's position; the first moveToXY takes
-  effect with the first step, so step 1 also reports a spurious pedestrian
-  velocity (metres per step). highway-env places them exactly from the start.
-  ``fix_sumo_first_snapshot=True`` reports SUMO's first snapshot with the
-  plan's positions (what SUMO holds one step later).
-- ``speed_limit``: SUMO's net stores the lane speed with two decimals
-  (8.33 m/s for 30 km/h); highway-env takes the scenario's 8.333... m/s.
-  ``sumo_speed_limit=True`` gives highway-env SUMO's rounded value.
+- the SUMO adapter's first snapshot shows the pedestrians where SUMO
+  inserted them (onto a pedestrian lane), not at the plan's position; the
+  first moveToXY takes effect with the first step, so step 1 also reports a
+  spurious pedestrian velocity (metres per step). highway-env places them
+  exactly from the start. ``fix_sumo_first_snapshot=True`` reports SUMO's
+  first snapshot with the plan's positions (what SUMO holds one step later).
+- SUMO's net stores the lane speed with two decimals (8.33 m/s for 30 km/h);
+  highway-env takes the scenario's 8.333... m/s. ``sumo_speed_limit=True``
+  gives highway-env SUMO's rounded value.
+- SUMO's moveToXY sometimes shows a sidewalk walker near the crosswalk's
+  walking areas off the position it was given, for a step;
+  :class:`PlacementAudit` measures it (``*_misplacement_m``).
 """
 
 from __future__ import annotations

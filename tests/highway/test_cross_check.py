@@ -65,3 +65,31 @@ def test_backends_agree_on_a_hundred_sc2_seeds(libsumo_session):
     as_is, removed = _check(load_scenario("sc2"), 100, libsumo_session)
     # What is left differs only where SUMO showed a pedestrian off its placed position.
     assert removed.sequence_differences_misplaced == round((1 - removed.sequence) * 100)
+
+
+def test_cross_check_cli_writes_pairs_and_summary(tmp_path, capsys):
+    import csv
+    import json
+
+    from pedrisk_sumo.cli.cross_check import main
+
+    out = tmp_path / "cc"
+    assert main(["--scenario", "sc1", "--episodes", "2", "--workers", "1", "--out", str(out)]) == 0
+    rows = list(csv.DictReader((out / "pairs.csv").read_text().splitlines()))
+    assert [r["comparison"] for r in rows] == ["as_is", "as_is"]
+    assert [int(r["seed"]) for r in rows] == [episode_seed(0, 0), episode_seed(0, 1)]
+    doc = json.loads((out / "summary.json").read_text())
+    assert set(doc["agreement"]) == {"as_is"} and doc["agreement"]["as_is"]["episodes"] == 2
+    assert "| as_is |" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    "args", [["--scenario", "sc9"], ["--scenario", "sc1", "--controller", "nope"],
+             ["--scenario", "sc1", "--episodes", "0"]],
+)  # fmt: skip
+def test_cross_check_cli_bad_input_is_exit_2(args, capsys):
+    from pedrisk_sumo.cli.cross_check import main
+
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("cross_check.py: error:") and len(err.strip().splitlines()) == 1
