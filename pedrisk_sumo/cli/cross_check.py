@@ -78,7 +78,7 @@ def run_seed(job: SeedJob) -> tuple[int, dict]:
     pairs = cross_check_seed(
         job.spec, job.controller, job.seed, _Worker.session, explain=job.explain
     )
-    return job.episode, {name: pair for name, pair in pairs.items()}
+    return job.episode, pairs
 
 
 def _close_session() -> None:
