@@ -46,6 +46,11 @@ _TYPE_ACCEL_LIMIT = 15.0
 #: SUMO names a junction's pedestrian crossings ":<junction>_c<index>".
 _CROSSING_EDGE = re.compile(r":.+_c[0-9]+")
 
+# TraCI variable IDs (traci.constants; the same numbers in libsumo) of the subscriptions.
+_SPEED, _POS, _ANGLE, _ACCEL, _STOP = 0x40, 0x42, 0x43, 0x72, 0xB5
+_VEHICLE_VARS = (_SPEED, _POS, _ANGLE, _ACCEL, _STOP)
+_PERSON_VARS = (_POS,)
+
 
 class SumoSetupError(RuntimeError):
     """SUMO did not build the episode as laid out (e.g. a vehicle not inserted)."""
@@ -122,6 +127,7 @@ class SumoStreetWorld:
         self._crosswalks: tuple[CrosswalkView, ...] = ()
         self._last_ped_xy: dict[str, tuple[float, float]] = {}
         self._vehicle_dims: dict[str, tuple[float, float]] = {}
+        self._vehicle_views: dict[str, tuple[tuple, VehicleView]] = {}
 
     @property
     def conn(self) -> Any:
@@ -154,7 +160,7 @@ class SumoStreetWorld:
     def reset(self, layout: EpisodeLayout) -> Snapshot:
         """Load SUMO and lay out the episode; returns the first snapshot."""
         conn = self._conn = self._session.load(self.sumo_command(layout.seed))
-        self._last_ped_xy, self._vehicle_dims = {}, {}
+        self._last_ped_xy, self._vehicle_dims, self._vehicle_views = {}, {}, {}
         spec = self._spec
         self._define_types(conn)
         first = f"{ROUTE_EDGES[0]}_{TRAVEL_LANE}"
@@ -253,33 +259,65 @@ class SumoStreetWorld:
         )
 
     # -- the loop ------------------------------------------------------------
+    def _subscribe_new(self, vehicles: dict, persons: dict) -> None:
+        """Subscribe the vehicles and persons that have no subscription results
+        (all of them after a load: SUMO drops subscriptions on every load)."""
+        conn = self._conn
+        for vid in conn.vehicle.getIDList():
+            if vid not in vehicles:
+                conn.vehicle.subscribe(vid, _VEHICLE_VARS)
+                self._vehicle_dims[vid] = (conn.vehicle.getLength(vid), conn.vehicle.getWidth(vid))
+        for pid in conn.person.getIDList():
+            if pid not in persons:
+                conn.person.subscribe(pid, _PERSON_VARS)
+
     def snapshot(self) -> Snapshot:
-        """The world now, as plain frozen data."""
+        """The world now, as plain frozen data.
+
+        Reads SUMO's subscription results (one call per domain, instead of
+        one query per attribute and object). A vehicle
+        whose position, angle, speed and stop state are unchanged since the
+        last step keeps its :class:`VehicleView` object (parked cars are the
+        same objects all episode long, so their derived geometry is computed
+        once).
+        """
         conn, road = self._conn, self._road
         dt = self._spec.simulation.step_length_s
-        vehicles = []
-        ego_view = None
-        for vid in conn.vehicle.getIDList():
-            x, y = conn.vehicle.getPosition(vid)
-            heading = navigation_to_heading(conn.vehicle.getAngle(vid))
-            if vid not in self._vehicle_dims:
-                self._vehicle_dims[vid] = (conn.vehicle.getLength(vid), conn.vehicle.getWidth(vid))
-            length, width = self._vehicle_dims[vid]
-            footprint = Footprint.from_front(x, y, heading, length, width)
-            speed = conn.vehicle.getSpeed(vid)
-            if vid == EGO_ID:
-                s, _ = road.path.project(x, y)
-                ego_view = EgoView(vid, footprint, s, speed, conn.vehicle.getAcceleration(vid))
-            else:
-                vehicles.append(VehicleView(vid, footprint, speed, conn.vehicle.isStopped(vid)))
-        if ego_view is None:
+        results = conn.vehicle.getAllSubscriptionResults()
+        persons = conn.person.getAllSubscriptionResults()
+        if conn.vehicle.getIDCount() != len(results) or conn.person.getIDCount() != len(persons):
+            self._subscribe_new(results, persons)
+            results = conn.vehicle.getAllSubscriptionResults()
+            persons = conn.person.getAllSubscriptionResults()
+        ego_raw = results.get(EGO_ID)
+        if ego_raw is None:
             raise SumoSetupError("the ego is not in the simulation")
+        vehicles = []
+        views = self._vehicle_views
+        for vid, raw in results.items():
+            if vid == EGO_ID:
+                continue
+            key = (raw[_POS], raw[_ANGLE], raw[_SPEED], raw[_STOP] & 1)
+            cached = views.get(vid)
+            if cached is None or cached[0] != key:
+                length, width = self._vehicle_dims[vid]
+                (x, y), angle, speed, stopped = key
+                footprint = Footprint.from_front(x, y, navigation_to_heading(angle), length, width)
+                cached = views[vid] = (key, VehicleView(vid, footprint, speed, bool(stopped)))
+            vehicles.append(cached[1])
+        (x, y), length_width = ego_raw[_POS], self._vehicle_dims[EGO_ID]
+        footprint = Footprint.from_front(
+            x, y, navigation_to_heading(ego_raw[_ANGLE]), *length_width
+        )
+        s, _ = road.path.project(x, y)
+        ego_view = EgoView(EGO_ID, footprint, s, ego_raw[_SPEED], ego_raw[_ACCEL])
         pedestrians = []
         radius = self._spec.pedestrians.radius_m
-        for pid in conn.person.getIDList():
-            x, y = conn.person.getPosition(pid)
-            last = self._last_ped_xy.get(pid, (x, y))
-            self._last_ped_xy[pid] = (x, y)
+        last_xy = self._last_ped_xy
+        for pid, raw in persons.items():
+            x, y = raw[_POS]
+            last = last_xy.get(pid, (x, y))
+            last_xy[pid] = (x, y)
             pedestrians.append(
                 PedestrianView(pid, x, y, (x - last[0]) / dt, (y - last[1]) / dt, radius)
             )
