@@ -50,6 +50,13 @@ class Footprint:
         local = ((hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw))
         return tuple((self.x + c * u - s * v, self.y + s * u + c * v) for u, v in local)
 
+    @cached_property
+    def corner_array(self) -> np.ndarray:
+        """:meth:`corners` as a read-only (4, 2) array, computed once per footprint."""
+        out = np.array(self.corners(), dtype=float)
+        out.flags.writeable = False
+        return out
+
     def distance_to(self, px: float, py: float) -> float:
         """Euclidean distance from a point to the rectangle (0 inside) [m]."""
         c, s = math.cos(self.heading), math.sin(self.heading)
@@ -58,6 +65,11 @@ class Footprint:
         ou = max(abs(u) - 0.5 * self.length, 0.0)
         ov = max(abs(v) - 0.5 * self.width, 0.0)
         return math.hypot(ou, ov)
+
+
+#: Paths with at most this many segments are projected in plain Python (faster
+#: than numpy's per-call overhead for the few segments of a street); chosen here.
+_SCALAR_SEGMENTS = 32
 
 
 @dataclass(frozen=True)
@@ -91,20 +103,63 @@ class PathFrame:
         """Total arc length [m]."""
         return float(self._arrays[3][-1])
 
+    @cached_property
+    def _segments(self) -> tuple[tuple[float, float, float, float, float, float], ...]:
+        """(x0, y0, ux, uy, length, s0) of every segment, as Python floats."""
+        pts, unit, seg_len, s0 = self._arrays
+        return tuple(
+            zip(
+                pts[:-1, 0].tolist(),
+                pts[:-1, 1].tolist(),
+                unit[:, 0].tolist(),
+                unit[:, 1].tolist(),
+                seg_len.tolist(),
+                s0[:-1].tolist(),
+                strict=True,
+            )
+        )
+
     def project(self, x: float, y: float) -> tuple[float, float]:
         """(s, l) of a point: arc length of its nearest point on the path and
         signed lateral offset. Points beyond the ends extend the end segments."""
+        segments = self._segments
+        if len(segments) > _SCALAR_SEGMENTS:
+            s, lat = self.project_many(np.array([[x, y]], dtype=float))
+            return float(s[0]), float(lat[0])
+        last = len(segments) - 1
+        best = math.inf
+        s_best = l_best = 0.0
+        for i, (x0, y0, ux, uy, length, s0) in enumerate(segments):
+            rx, ry = x - x0, y - y0
+            t = rx * ux + ry * uy
+            if i < last:  # clamp to the segment; the first extends before the start
+                t = min(t, length) if i == 0 else min(max(t, 0.0), length)
+            elif i > 0:  # the last extends past the end
+                t = max(t, 0.0)
+            dx, dy = rx - ux * t, ry - uy * t
+            d2 = dx * dx + dy * dy
+            if d2 < best:
+                best, s_best, l_best = d2, s0 + t, ux * ry - uy * rx
+        return s_best, l_best
+
+    def project_many(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Vectorised :meth:`project`: arc lengths and lateral offsets of an (n, 2) array."""
         pts, unit, seg_len, s0 = self._arrays
-        rel = np.array([x, y]) - pts[:-1]
-        t = np.einsum("ij,ij->i", rel, unit)
-        t_clamped = np.clip(t, 0.0, seg_len)
-        t_clamped[0] = min(t[0], seg_len[0])  # extend before the start
-        t_clamped[-1] = max(t[-1], 0.0) if len(t) > 1 else t[-1]  # and past the end
-        nearest = pts[:-1] + unit * t_clamped[:, None]
-        dist2 = np.sum((np.array([x, y]) - nearest) ** 2, axis=1)
-        i = int(np.argmin(dist2))
-        cross = unit[i, 0] * rel[i, 1] - unit[i, 1] * rel[i, 0]
-        return float(s0[i] + t_clamped[i]), float(cross)
+        xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+        rel = xy[:, None, :] - pts[None, :-1, :]  # (n, m, 2)
+        t = rel[..., 0] * unit[:, 0] + rel[..., 1] * unit[:, 1]
+        lo = np.zeros(len(seg_len))
+        hi = seg_len.copy()
+        lo[0] = -np.inf  # extend before the start
+        hi[-1] = np.inf  # and past the end
+        if len(seg_len) == 1:
+            lo[0], hi[0] = -np.inf, np.inf
+        t = np.minimum(np.maximum(t, lo), hi)
+        d = rel - unit[None, :, :] * t[..., None]
+        i = np.argmin(d[..., 0] ** 2 + d[..., 1] ** 2, axis=1)
+        rows = np.arange(len(xy))
+        cross = unit[i, 0] * rel[rows, i, 1] - unit[i, 1] * rel[rows, i, 0]
+        return s0[i] + t[rows, i], cross
 
     def point(self, s: float, l: float = 0.0) -> tuple[float, float]:  # noqa: E741
         """World (x, y) of path coordinates (s, l); extrapolates past the ends."""

@@ -5,6 +5,17 @@ with range ``r_visible_m`` and a viewing angle ``fov_deg`` (paper sec. III:
 "within the visible range r_visible and the viewing angle"). Every other
 vehicle, parked or moving, occludes. A pedestrian is seen when some part of its
 body is inside the visible region; a vehicle when some part of its outline is.
+
+Two implementations of the occlusion, which must agree (tests check them on
+many random scenes): the *reference*, the obvious one (a shapely union of one
+shadow polygon per vehicle, subtracted from the sensing sector), and the
+default *fast* one, exact by construction: the visible region is a star
+polygon around the sensor, cast ray by ray at every angle where its outline
+can bend (the sector's arc points, every vehicle corner, every crossing of a
+vehicle edge with the range circle), and a point is hidden when the segment
+from the sensor to it crosses a vehicle (numpy, no polygon union). The fast
+one needs a viewing angle of at most 180 degrees (the occluders are then all
+ahead of the sensor); wider sensors with occlusion use the reference.
 """
 
 from __future__ import annotations
@@ -86,29 +97,229 @@ def sensor_sector(x: float, y: float, heading: float, p: SensorParams) -> Polygo
 
 def corner_array(footprints: list[Footprint]) -> np.ndarray:
     """Corners of many rectangles: an (n, 4, 2) array."""
-    return np.array([f.corners() for f in footprints], dtype=float).reshape(-1, 4, 2)
+    return np.array([f.corner_array for f in footprints], dtype=float).reshape(-1, 4, 2)
+
+
+def distances_to(corners: np.ndarray, x: float, y: float) -> np.ndarray:
+    """Distance from a point to each rectangle of an (n, 4, 2) corner array (0 inside)."""
+    centre = 0.5 * (corners[:, 0] + corners[:, 2])
+    e1 = 0.5 * (corners[:, 0] - corners[:, 1])  # half length, along the rectangle
+    e2 = 0.5 * (corners[:, 1] - corners[:, 2])  # half width
+    half1, half2 = np.hypot(e1[:, 0], e1[:, 1]), np.hypot(e2[:, 0], e2[:, 1])
+    dx, dy = x - centre[:, 0], y - centre[:, 1]
+    u = np.abs(dx * e1[:, 0] + dy * e1[:, 1]) / half1 - half1
+    v = np.abs(dx * e2[:, 0] + dy * e2[:, 1]) / half2 - half2
+    return np.hypot(np.maximum(u, 0.0), np.maximum(v, 0.0))
 
 
 def shadows(x: float, y: float, corners: np.ndarray, reach: float) -> np.ndarray:
     """The regions rectangles hide from a point: for each, the convex hull of
-    its corners and their projections to distance ``reach`` (vectorised)."""
+    its corners, their projections to distance ``reach`` and the projection of
+    the middle direction (so that the far side of the hull stays beyond
+    ``reach / sqrt(2)`` even for a rectangle that spans almost 180 degrees)."""
     rel = corners - np.array([x, y])
     dist = np.maximum(np.hypot(rel[..., 0], rel[..., 1]), 1e-9)
-    far = np.array([x, y]) + rel / dist[..., None] * reach
-    hull_points = np.concatenate([corners, far], axis=1)  # (n, 8, 2)
+    unit = rel / dist[..., None]
+    far = np.array([x, y]) + unit * reach
+    # The middle direction between the two outermost corner rays.
+    centre = np.arctan2(rel[..., 1].mean(axis=1), rel[..., 0].mean(axis=1))
+    offset = np.angle(np.exp(1j * (np.arctan2(unit[..., 1], unit[..., 0]) - centre[:, None])))
+    middle = centre + 0.5 * (offset.min(axis=1) + offset.max(axis=1))
+    mid = np.array([x, y]) + reach * np.column_stack([np.cos(middle), np.sin(middle)])
+    hull_points = np.concatenate([corners, far, mid[:, None, :]], axis=1)  # (n, 9, 2)
     n = len(hull_points)
-    multi = shapely.multipoints(hull_points.reshape(-1, 2), indices=np.repeat(np.arange(n), 8))
+    multi = shapely.multipoints(hull_points.reshape(-1, 2), indices=np.repeat(np.arange(n), 9))
     return shapely.convex_hull(multi)
 
 
-def perceive(snapshot: Snapshot, p: SensorParams, occlusion: bool = True) -> Perception:
-    """Visibility from the ego's front bumper; ``occlusion=False`` sees through vehicles."""
+class _Occluders:
+    """Rectangles seen from the sensor, prepared for ray casting (numpy).
+
+    Each rectangle: its frame (to test rays by the slab method) and its
+    angular interval relative to the heading, unwrapped around its centre's
+    direction (a rectangle that does not contain the sensor spans less than
+    180 degrees). A ray is only tested against the rectangles whose interval
+    holds its angle.
+    """
+
+    def __init__(self, x: float, y: float, heading: float, corners: np.ndarray) -> None:
+        self.x, self.y, self.heading = x, y, heading
+        self.rel = rel = corners - np.array([x, y])  # (m, 4, 2)
+        centre = rel.mean(axis=1)
+        e1 = 0.5 * (rel[:, 0] - rel[:, 1])  # half length along the vehicle
+        e2 = 0.5 * (rel[:, 1] - rel[:, 2])  # half width
+        # Axes scaled so that the rectangle is [-1, 1]^2 in local units.
+        self.u = np.stack(
+            [e1 / np.sum(e1 * e1, axis=1)[:, None], e2 / np.sum(e2 * e2, axis=1)[:, None]], axis=1
+        )
+        self.o = -np.einsum("mj,mkj->mk", centre, self.u)  # the sensor in local units, (m, 2)
+        self.c, self.s = math.cos(heading), math.sin(heading)
+        mid = np.arctan2(centre[:, 1], centre[:, 0]) - heading
+        self.mid = (mid + math.pi) % (2 * math.pi) - math.pi
+        self.ang = self.unwrap(self.angle_of(rel[..., 0], rel[..., 1]), self.mid[:, None])
+        self.lo_i, self.hi_i = np.argmin(self.ang, axis=1), np.argmax(self.ang, axis=1)
+        rows = np.arange(len(corners))
+        self.lo, self.hi = self.ang[rows, self.lo_i], self.ang[rows, self.hi_i]
+
+    def angle_of(self, dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
+        """Angle of sensor-relative vectors from the heading, in [-pi, pi]."""
+        return np.arctan2(self.c * dy - self.s * dx, self.c * dx + self.s * dy)
+
+    @staticmethod
+    def unwrap(angle: np.ndarray, around: np.ndarray) -> np.ndarray:
+        return around + (angle - around + math.pi) % (2 * math.pi) - math.pi
+
+    def pairs(self, phi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(ray index, rectangle index) of every ray angle within a rectangle's interval."""
+        un = self.unwrap(phi[:, None], self.mid[None, :])
+        return np.nonzero((un >= self.lo - 1e-9) & (un <= self.hi + 1e-9))
+
+    def slabs(self, d: np.ndarray, k: np.ndarray, m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(t_in, t_out) where rays ``sensor + t * d[k]`` meet rectangles ``m``
+        (t_in > t_out: a miss). Slab method in each rectangle's frame."""
+        v = np.einsum("pj,pkj->pk", d[k], self.u[m])  # (p, 2): the rays in local units
+        o = self.o[m]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            a, b = (-1.0 - o) / v, (1.0 - o) / v
+        lo, hi = np.minimum(a, b), np.maximum(a, b)
+        parallel = v == 0.0
+        if parallel.any():  # a ray parallel to a side: inside that slab all along, or never
+            inside = np.abs(o) <= 1.0
+            lo = np.where(parallel, np.where(inside, -np.inf, np.inf), lo)
+            hi = np.where(parallel, np.where(inside, np.inf, -np.inf), hi)
+        return lo.max(axis=1), hi.min(axis=1)
+
+    def hidden(self, px: np.ndarray, py: np.ndarray) -> np.ndarray:
+        """True where the segment from the sensor to a point crosses a rectangle."""
+        d = np.column_stack([px - self.x, py - self.y])
+        k, m = self.pairs(self.angle_of(d[:, 0], d[:, 1]))
+        t_in, t_out = self.slabs(d, k, m)
+        hit = (t_in <= t_out) & (t_out >= 0.0) & (t_in <= 1.0)
+        return np.bincount(k[hit], minlength=len(d)) > 0
+
+    def depth(self, theta: np.ndarray, skip: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(distance, rectangle) of the first rectangle along each ray (angle
+        from the heading; inf and -1: none); ``skip[i]`` is a rectangle to
+        leave out of ray i (-1: none)."""
+        k, m = self.pairs(theta)
+        keep = m != skip[k]
+        k, m = k[keep], m[keep]
+        d = np.column_stack([np.cos(theta + self.heading), np.sin(theta + self.heading)])
+        t_in, t_out = self.slabs(d, k, m)
+        hit = (t_in <= t_out) & (t_out >= 0.0)
+        dense = np.full((len(theta), len(self.rel)), np.inf)
+        dense[k[hit], m[hit]] = np.maximum(t_in[hit], 0.0)
+        first = np.argmin(dense, axis=1)
+        dist = dense[np.arange(len(theta)), first]
+        return dist, np.where(np.isfinite(dist), first, -1)
+
+
+def hidden_points(x: float, y: float, corners: np.ndarray, px: np.ndarray, py: np.ndarray):
+    """True where the segment from the sensor (x, y) to a point crosses a rectangle."""
+    if len(corners) == 0 or len(px) == 0:
+        return np.zeros(len(px), dtype=bool)
+    return _Occluders(x, y, 0.0, corners).hidden(np.asarray(px), np.asarray(py))
+
+
+def visible_star(
+    x: float,
+    y: float,
+    heading: float,
+    corners: np.ndarray,
+    p: SensorParams,
+    occ: _Occluders | None = None,
+) -> tuple[Polygon, np.ndarray]:
+    """The sensing sector minus what ``corners`` hide, cast ray by ray (fov <= 180 degrees).
+
+    Between two consecutive cast angles the outline follows one straight
+    vehicle edge or the sector's arc chord, so joining the cast points is
+    exact; at a vehicle's outermost corner the outline jumps, and both ends
+    of the jump are cast. Also returns which rectangles are seen: those that
+    some cast ray meets first within range (a rectangle seen over any angle
+    is met first at one of the cast angles, which include every angle where
+    the first rectangle along the rays can change).
+    """
+    occ = occ or _Occluders(x, y, heading, corners)
+    half = math.radians(p.fov_deg) / 2
+    r = p.r_visible_m
+    rel, ang = occ.rel, occ.ang
+    m = len(corners)
+    rows = np.arange(m)
+    # Where vehicle edges cross the range circle.
+    a = rel
+    d = np.roll(rel, -1, axis=1) - a
+    qa = np.einsum("mij,mij->mi", d, d)
+    qb = 2 * np.einsum("mij,mij->mi", a, d)
+    qc = np.einsum("mij,mij->mi", a, a) - r * r
+    disc = qb * qb - 4 * qa * qc
+    crossing = []
+    if (disc >= 0).any():
+        root = np.sqrt(np.maximum(disc, 0.0))
+        for sign in (-1.0, 1.0):
+            tq = (-qb + sign * root) / (2 * qa)
+            keep = (disc >= 0) & (tq >= 0.0) & (tq <= 1.0)
+            q = a[keep] + tq[keep][:, None] * d[keep]
+            crossing.append(occ.angle_of(q[:, 0], q[:, 1]))
+    arc = np.linspace(-half, half, p.arc_points)
+    inner = np.ones(ang.shape, dtype=bool)  # corners that are not outermost
+    inner[rows, occ.lo_i] = inner[rows, occ.hi_i] = False
+    plain = np.concatenate([arc, occ.unwrap(ang[inner], 0.0), *crossing])
+    plain = plain[(plain >= -half) & (plain <= half)]
+    # Cast: plain angles once; each rectangle's outermost corners twice
+    # (with and without that rectangle), in the order the sweep meets them.
+    tangent = np.concatenate([occ.lo, occ.hi])
+    tangent_w = occ.unwrap(tangent, 0.0)
+    in_fov = (tangent_w >= -half) & (tangent_w <= half)
+    own = np.concatenate([rows, rows])[in_fov]
+    side = np.concatenate([np.zeros(m, dtype=int), np.ones(m, dtype=int)])[in_fov]
+    tangent_w = tangent_w[in_fov]
+    theta = np.concatenate([plain, tangent_w])
+    skip = np.concatenate([np.full(len(plain), -1), own])
+    first_dist, first = occ.depth(theta, skip)
+    without = np.minimum(first_dist, r)
+    n_plain = len(plain)
+    corner_i = np.where(side == 0, occ.lo_i[own], occ.hi_i[own])
+    corner_dist = np.hypot(rel[own, corner_i, 0], rel[own, corner_i, 1])
+    w_t = without[n_plain:]
+    near = np.minimum(w_t, corner_dist)  # "with": the ray stops at the grazed corner
+    seen = np.zeros(m, dtype=bool)
+    seen[first[(first >= 0) & (first_dist <= r * (1 + 1e-12))]] = True
+    seen[own[corner_dist <= np.minimum(first_dist[n_plain:], r * (1 + 1e-12))]] = True
+    # Same angle: entering a rectangle (its interval's start), far then near;
+    # leaving it, near then far.
+    th = np.concatenate([plain, tangent_w, tangent_w])
+    rho = np.concatenate([without[:n_plain], w_t, near])
+    rank = np.concatenate([np.ones(n_plain), np.where(side == 0, 0, 2), np.where(side == 0, 2, 0)])
+    order = np.lexsort((rank, th))
+    th, rho = th[order], rho[order]
+    ring = np.vstack(
+        [[x, y], np.column_stack([x + rho * np.cos(th + heading), y + rho * np.sin(th + heading)])]
+    )
+    step = np.hypot(*np.diff(ring, axis=0).T)
+    return Polygon(ring[np.concatenate([[True], step > 1e-9])]), seen  # no repeated points
+
+
+def perceive(
+    snapshot: Snapshot, p: SensorParams, occlusion: bool = True, *, method: str = "fast"
+) -> Perception:
+    """Visibility from the ego's front bumper; ``occlusion=False`` sees through vehicles.
+
+    ``method`` is ``"fast"`` (the default; falls back to the reference for
+    viewing angles above 180 degrees) or ``"reference"``."""
+    if method not in ("fast", "reference"):
+        raise ValueError(f"unknown perception method {method!r}; valid: fast, reference")
+    return _perceive(snapshot, p, occlusion, fast=method == "fast" and p.fov_deg <= 180.0)
+
+
+def _perceive(snapshot: Snapshot, p: SensorParams, occlusion: bool, fast: bool) -> Perception:
     ego = snapshot.ego
     x, y = ego.footprint.front
     sector = sensor_sector(x, y, ego.footprint.heading, p)
     reach = 2.0 * p.r_visible_m
-    near = [v for v in snapshot.vehicles if v.footprint.distance_to(x, y) <= p.r_visible_m]
-    corners = corner_array([v.footprint for v in near])
+    corners = corner_array([v.footprint for v in snapshot.vehicles])
+    in_range = distances_to(corners, x, y) <= p.r_visible_m
+    near = [v for v, keep in zip(snapshot.vehicles, in_range.tolist(), strict=True) if keep]
+    corners = corners[in_range]
     if near and p.fov_deg <= 180.0:
         # A vehicle wholly behind the sensor's plane shadows only what lies
         # behind that plane: outside a forward sector of at most 180 degrees,
@@ -120,14 +331,22 @@ def perceive(snapshot: Snapshot, p: SensorParams, occlusion: bool = True) -> Per
         ahead = (forward > 0.0).any(axis=1)
         near = [v for v, keep in zip(near, ahead.tolist(), strict=True) if keep]
         corners = corners[ahead]
+    occluding = occlusion and bool(near)
     visible, hidden_by_vehicles = sector, None
-    if occlusion and near:
+    occluders = _Occluders(x, y, ego.footprint.heading, corners) if occluding and fast else None
+    seen_vehicles = None
+    if occluders is not None:
+        visible, seen_vehicles = visible_star(x, y, ego.footprint.heading, corners, p, occluders)
+    elif occluding:
         hidden_by_vehicles = shapely.union_all(shadows(x, y, corners, reach))
         visible = sector.difference(hidden_by_vehicles)
     vehicles: tuple[VehicleView, ...] = ()
     if near:
-        outlines = shapely.polygons(corners)
-        touched = shapely.intersects(visible.buffer(1e-6), outlines)
+        touched = (
+            seen_vehicles
+            if seen_vehicles is not None
+            else shapely.dwithin(visible, shapely.polygons(corners), 1e-6)
+        )
         vehicles = tuple(v for v, ok in zip(near, touched.tolist(), strict=True) if ok)
     pedestrians: tuple[PedestrianView, ...] = ()
     if snapshot.pedestrians:
@@ -153,10 +372,11 @@ def perceive(snapshot: Snapshot, p: SensorParams, occlusion: bool = True) -> Per
             break
         pts = path.points_at(kerb_s, offset)
         out_of_range = np.hypot(pts[:, 0] - x, pts[:, 1] - y) > p.r_visible_m
-        occluded = (
-            shapely.contains_xy(hidden_by_vehicles, pts[:, 0], pts[:, 1])
-            if hidden_by_vehicles is not None
-            else False
-        )
+        if not occluding:
+            occluded = False
+        elif occluders is not None:
+            occluded = occluders.hidden(pts[:, 0], pts[:, 1])
+        else:
+            occluded = shapely.contains_xy(hidden_by_vehicles, pts[:, 0], pts[:, 1])
         hidden[side] = out_of_range | occluded
     return Perception(visible, vehicles, pedestrians, crosswalks, kerb_s, hidden)

@@ -127,7 +127,7 @@ class SumoStreetWorld:
         self._crosswalks: tuple[CrosswalkView, ...] = ()
         self._last_ped_xy: dict[str, tuple[float, float]] = {}
         self._vehicle_dims: dict[str, tuple[float, float]] = {}
-        self._vehicle_views: dict[str, tuple[tuple, VehicleView]] = {}
+        self._vehicle_views: dict[str, tuple[dict, VehicleView]] = {}
 
     @property
     def conn(self) -> Any:
@@ -297,13 +297,13 @@ class SumoStreetWorld:
         for vid, raw in results.items():
             if vid == EGO_ID:
                 continue
-            key = (raw[_POS], raw[_ANGLE], raw[_SPEED], raw[_STOP] & 1)
             cached = views.get(vid)
-            if cached is None or cached[0] != key:
+            if cached is None or cached[0] != raw:  # moved, or stopped / started
                 length, width = self._vehicle_dims[vid]
-                (x, y), angle, speed, stopped = key
-                footprint = Footprint.from_front(x, y, navigation_to_heading(angle), length, width)
-                cached = views[vid] = (key, VehicleView(vid, footprint, speed, bool(stopped)))
+                (x, y), heading = raw[_POS], navigation_to_heading(raw[_ANGLE])
+                footprint = Footprint.from_front(x, y, heading, length, width)
+                view = VehicleView(vid, footprint, raw[_SPEED], bool(raw[_STOP] & 1))
+                cached = views[vid] = (raw, view)
             vehicles.append(cached[1])
         (x, y), length_width = ego_raw[_POS], self._vehicle_dims[EGO_ID]
         footprint = Footprint.from_front(

@@ -1,5 +1,6 @@
 import math
 
+import numpy as np
 import pytest
 
 from pedrisk_sumo.core.geometry import Footprint, PathFrame
@@ -53,3 +54,64 @@ def test_vectorised_points_match_point():
     expected = [bent.point(float(a), float(b)) for a, b in zip(s, lat, strict=True)]
     assert bent.points_at(s, lat) == pytest.approx(np.array(expected))
     assert bent.points_at(s, 1.5)[:, 1] == pytest.approx([bent.point(float(a), 1.5)[1] for a in s])
+
+
+def _project_reference(points, x, y):
+    """The obvious projection: the nearest point over all segments (the first
+    segment extended backwards, the last forwards). Returns every (s, l) whose
+    distance ties with the nearest (a point beyond a vertex is as near to both
+    of its segments, with different lateral offsets)."""
+    found = []
+    s0 = 0.0
+    n = len(points) - 1
+    for i in range(n):
+        (ax, ay), (bx, by) = points[i], points[i + 1]
+        length = math.hypot(bx - ax, by - ay)
+        ux, uy = (bx - ax) / length, (by - ay) / length
+        t = (x - ax) * ux + (y - ay) * uy
+        lo = -math.inf if i == 0 else 0.0
+        hi = math.inf if i == n - 1 else length
+        t = min(max(t, lo), hi)
+        d = math.hypot(x - ax - ux * t, y - ay - uy * t)
+        found.append((d, s0 + t, ux * (y - ay) - uy * (x - ax)))
+        s0 += length
+    best = min(d for d, _, _ in found)
+    return [(s, lat) for d, s, lat in found if d <= best + 1e-9]
+
+
+def _one_of(got, candidates):
+    return any(got == pytest.approx(c, abs=1e-9) for c in candidates)
+
+
+@pytest.mark.parametrize("n_points", [2, 3, 6, 40])
+def test_project_scalar_and_vectorised_match_the_reference(n_points):
+    rng = np.random.default_rng(n_points)
+    angles = np.cumsum(rng.uniform(-0.6, 0.6, n_points - 1))
+    steps = rng.uniform(2.0, 15.0, n_points - 1)
+    xy = np.vstack(
+        [
+            [0.0, 0.0],
+            np.cumsum(np.column_stack([steps * np.cos(angles), steps * np.sin(angles)]), axis=0),
+        ]
+    )
+    path = PathFrame(tuple(map(tuple, xy.tolist())))
+    queries = rng.uniform(xy.min(axis=0) - 20, xy.max(axis=0) + 20, size=(300, 2))
+    s_many, l_many = path.project_many(queries)
+    for (x, y), s_v, l_v in zip(queries, s_many, l_many, strict=True):
+        candidates = _project_reference(xy.tolist(), x, y)
+        assert _one_of(path.project(x, y), candidates)
+        assert _one_of((s_v, l_v), candidates)
+
+
+def test_vectorised_distances_match_distance_to():
+    from pedrisk_sumo.core.perception import corner_array, distances_to
+
+    rng = np.random.default_rng(5)
+    rects = [
+        Footprint(*rng.uniform(-20, 20, 2), rng.uniform(-4, 4), *rng.uniform(1, 8, 2))
+        for _ in range(40)
+    ]
+    corners = corner_array(rects)
+    for x, y in rng.uniform(-30, 30, (50, 2)):
+        expected = [f.distance_to(x, y) for f in rects]
+        assert distances_to(corners, x, y) == pytest.approx(expected, abs=1e-9)

@@ -88,7 +88,8 @@ def test_culling_vehicles_behind_the_sensor_changes_nothing():
             )
         ]
         snap = scene(ego_s=ego_s, vehicles=cars, pedestrians=peds)
-        culled = perceive(snap, dataclasses.replace(P, fov_deg=180.0))  # culls behind the sensor
+        # culls behind the sensor
+        culled = perceive(snap, dataclasses.replace(P, fov_deg=180.0), method="reference")
         full = perceive(
             snap, dataclasses.replace(P, fov_deg=180.0 + 1e-9)
         )  # no culling above 180 deg
