@@ -74,7 +74,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     seeds = [episode_seed(args.seed, i) for i in range(args.episodes)]
     with SumoSession() as session:
-        run_episode(spec, "cruise", seeds[0], session=session)  # warm-up: net build, imports
+        for name in ("cruise", *names):  # warm-up: net build, lazy imports (python-control)
+            run_episode(spec, name, seeds[0], session=session)
         if args.profile:
             profiler = cProfile.Profile()
             profiler.enable()

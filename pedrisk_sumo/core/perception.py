@@ -160,6 +160,15 @@ class _Occluders:
         self.lo_i, self.hi_i = np.argmin(self.ang, axis=1), np.argmax(self.ang, axis=1)
         rows = np.arange(len(corners))
         self.lo, self.hi = self.ang[rows, self.lo_i], self.ang[rows, self.hi_i]
+        self.dist = np.hypot(rel[..., 0], rel[..., 1])  # (m, 4) corner distances
+
+    def subset(self, keep: np.ndarray) -> _Occluders:
+        """The same sensor and a subset of the rectangles (a boolean mask)."""
+        out = object.__new__(_Occluders)
+        out.x, out.y, out.heading, out.c, out.s = self.x, self.y, self.heading, self.c, self.s
+        for name in ("rel", "u", "o", "mid", "ang", "lo_i", "hi_i", "lo", "hi", "dist"):
+            setattr(out, name, getattr(self, name)[keep])
+        return out
 
     def angle_of(self, dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
         """Angle of sensor-relative vectors from the heading, in [-pi, pi]."""
@@ -221,15 +230,8 @@ def hidden_points(x: float, y: float, corners: np.ndarray, px: np.ndarray, py: n
     return _Occluders(x, y, 0.0, corners).hidden(np.asarray(px), np.asarray(py))
 
 
-def visible_star(
-    x: float,
-    y: float,
-    heading: float,
-    corners: np.ndarray,
-    p: SensorParams,
-    occ: _Occluders | None = None,
-) -> tuple[Polygon, np.ndarray]:
-    """The sensing sector minus what ``corners`` hide, cast ray by ray (fov <= 180 degrees).
+def visible_star(occ: _Occluders, p: SensorParams) -> tuple[Polygon, np.ndarray]:
+    """The sensing sector minus what the occluders hide, cast ray by ray (fov <= 180 degrees).
 
     Between two consecutive cast angles the outline follows one straight
     vehicle edge or the sector's arc chord, so joining the cast points is
@@ -239,21 +241,29 @@ def visible_star(
     is met first at one of the cast angles, which include every angle where
     the first rectangle along the rays can change).
     """
-    occ = occ or _Occluders(x, y, heading, corners)
+    x, y, heading = occ.x, occ.y, occ.heading
     half = math.radians(p.fov_deg) / 2
+    seen = np.zeros(len(occ.rel), dtype=bool)
+    in_fov = (occ.lo <= half) & (occ.hi >= -half)
+    if not in_fov.any():
+        return sensor_sector(x, y, heading, p), seen
+    if not in_fov.all():  # only rectangles within the viewing angle shape the region
+        polygon, seen[in_fov] = visible_star(occ.subset(in_fov), p)
+        return polygon, seen
     r = p.r_visible_m
     rel, ang = occ.rel, occ.ang
-    m = len(corners)
+    m = len(rel)
     rows = np.arange(m)
-    # Where vehicle edges cross the range circle.
-    a = rel
-    d = np.roll(rel, -1, axis=1) - a
-    qa = np.einsum("mij,mij->mi", d, d)
-    qb = 2 * np.einsum("mij,mij->mi", a, d)
-    qc = np.einsum("mij,mij->mi", a, a) - r * r
-    disc = qb * qb - 4 * qa * qc
+    # Where vehicle edges cross the range circle (only rectangles reaching out of range).
     crossing = []
-    if (disc >= 0).any():
+    beyond = occ.dist.max(axis=1) > r
+    if beyond.any():
+        a = rel[beyond]
+        d = np.roll(a, -1, axis=1) - a
+        qa = np.einsum("mij,mij->mi", d, d)
+        qb = 2 * np.einsum("mij,mij->mi", a, d)
+        qc = np.einsum("mij,mij->mi", a, a) - r * r
+        disc = qb * qb - 4 * qa * qc
         root = np.sqrt(np.maximum(disc, 0.0))
         for sign in (-1.0, 1.0):
             tq = (-qb + sign * root) / (2 * qa)
@@ -279,10 +289,9 @@ def visible_star(
     without = np.minimum(first_dist, r)
     n_plain = len(plain)
     corner_i = np.where(side == 0, occ.lo_i[own], occ.hi_i[own])
-    corner_dist = np.hypot(rel[own, corner_i, 0], rel[own, corner_i, 1])
+    corner_dist = occ.dist[own, corner_i]
     w_t = without[n_plain:]
     near = np.minimum(w_t, corner_dist)  # "with": the ray stops at the grazed corner
-    seen = np.zeros(m, dtype=bool)
     seen[first[(first >= 0) & (first_dist <= r * (1 + 1e-12))]] = True
     seen[own[corner_dist <= np.minimum(first_dist[n_plain:], r * (1 + 1e-12))]] = True
     # Same angle: entering a rectangle (its interval's start), far then near;
@@ -314,8 +323,6 @@ def perceive(
 def _perceive(snapshot: Snapshot, p: SensorParams, occlusion: bool, fast: bool) -> Perception:
     ego = snapshot.ego
     x, y = ego.footprint.front
-    sector = sensor_sector(x, y, ego.footprint.heading, p)
-    reach = 2.0 * p.r_visible_m
     corners = corner_array([v.footprint for v in snapshot.vehicles])
     in_range = distances_to(corners, x, y) <= p.r_visible_m
     near = [v for v, keep in zip(snapshot.vehicles, in_range.tolist(), strict=True) if keep]
@@ -332,14 +339,16 @@ def _perceive(snapshot: Snapshot, p: SensorParams, occlusion: bool, fast: bool) 
         near = [v for v, keep in zip(near, ahead.tolist(), strict=True) if keep]
         corners = corners[ahead]
     occluding = occlusion and bool(near)
-    visible, hidden_by_vehicles = sector, None
-    occluders = _Occluders(x, y, ego.footprint.heading, corners) if occluding and fast else None
-    seen_vehicles = None
+    heading = ego.footprint.heading
+    occluders = _Occluders(x, y, heading, corners) if occluding and fast else None
+    hidden_by_vehicles = seen_vehicles = None
     if occluders is not None:
-        visible, seen_vehicles = visible_star(x, y, ego.footprint.heading, corners, p, occluders)
+        visible, seen_vehicles = visible_star(occluders, p)
     elif occluding:
-        hidden_by_vehicles = shapely.union_all(shadows(x, y, corners, reach))
-        visible = sector.difference(hidden_by_vehicles)
+        hidden_by_vehicles = shapely.union_all(shadows(x, y, corners, 2.0 * p.r_visible_m))
+        visible = sensor_sector(x, y, heading, p).difference(hidden_by_vehicles)
+    else:
+        visible = sensor_sector(x, y, heading, p)
     vehicles: tuple[VehicleView, ...] = ()
     if near:
         touched = (
@@ -363,20 +372,18 @@ def _perceive(snapshot: Snapshot, p: SensorParams, occlusion: bool, fast: bool) 
         if c.s_end >= s0 - ego.footprint.length and c.s_start - s0 <= p.r_visible_m
     )
     kerb_s = np.arange(s0, min(s0 + p.r_visible_m, snapshot.road.end_s) + 1e-9, p.kerb_step_m)
-    path = snapshot.road.path
     # A kerb sample is hidden when a vehicle occludes it or it is out of range;
     # not when it is merely outside the viewing angle (the ego saw it coming).
-    hidden = np.zeros((2, len(kerb_s)), dtype=bool)
-    for side, offset in enumerate(snapshot.road.kerb_offsets):
-        if len(kerb_s) == 0:
-            break
-        pts = path.points_at(kerb_s, offset)
-        out_of_range = np.hypot(pts[:, 0] - x, pts[:, 1] - y) > p.r_visible_m
-        if not occluding:
-            occluded = False
-        elif occluders is not None:
-            occluded = occluders.hidden(pts[:, 0], pts[:, 1])
-        else:
-            occluded = shapely.contains_xy(hidden_by_vehicles, pts[:, 0], pts[:, 1])
-        hidden[side] = out_of_range | occluded
+    n = len(kerb_s)
+    hidden = np.zeros((2, n), dtype=bool)
+    if n:
+        pts = snapshot.road.path.points_at(
+            np.concatenate([kerb_s, kerb_s]), np.repeat(snapshot.road.kerb_offsets, n)
+        )
+        hidden = np.hypot(pts[:, 0] - x, pts[:, 1] - y) > p.r_visible_m  # out of range
+        if occluders is not None:
+            hidden |= occluders.hidden(pts[:, 0], pts[:, 1])
+        elif occluding:
+            hidden |= shapely.contains_xy(hidden_by_vehicles, pts[:, 0], pts[:, 1])
+        hidden = hidden.reshape(2, n)
     return Perception(visible, vehicles, pedestrians, crosswalks, kerb_s, hidden)
