@@ -2,18 +2,21 @@
 
 Read, decide, apply, step: the controller reads a snapshot and decides, the
 decision is applied, the pedestrians move, the simulator steps, collisions and
-the finish are checked. :func:`drive` is backend-agnostic (any object with the
-:class:`World` methods); :func:`run_episode` runs it on SUMO and is the single
-place that runs an episode.
+the finish are checked. :class:`Episode` is that loop's body, one control step
+per :meth:`Episode.advance`; :func:`drive` runs it with a controller, the
+gymnasium environments (``pedrisk_sumo.envs``) with an agent's actions. Both
+are backend-agnostic (any object with the :class:`World` methods);
+:func:`run_episode` runs an episode on SUMO.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol
 
-from pedrisk_sumo.controllers import Controller, make_controller
+from pedrisk_sumo.controllers import Controller, Decision, make_controller
 from pedrisk_sumo.core.record import COLLISION, FINISHED, TIMEOUT, EpisodeResult, StepRecord
 from pedrisk_sumo.core.snapshot import Snapshot
 from pedrisk_sumo.scenario.generator import EpisodeLayout, generate
@@ -56,66 +59,138 @@ def nearest_pedestrian(snapshot: Snapshot) -> tuple[str | None, float]:
     return best_id, best
 
 
+@dataclass(frozen=True)
+class Transition:
+    """What one control step did."""
+
+    #: The world after the step; the last one before it if the ego left the road.
+    snapshot: Snapshot
+    #: The step's record; None if the ego left the road during the step.
+    record: StepRecord | None
+    #: FINISHED, COLLISION or TIMEOUT once the episode is over, else None.
+    outcome: str | None
+
+
+class Episode:
+    """One episode in progress: the body of the loop, one control step at a time.
+
+    :meth:`start` lays the episode out in the world; every :meth:`advance`
+    applies one decision, moves the pedestrians, steps the world and checks
+    for a collision and the finish; :meth:`result` is the record once
+    :attr:`done`. :func:`drive` runs it with a controller; the gymnasium
+    environments (``pedrisk_sumo.envs``) run it with an agent's actions.
+    """
+
+    def __init__(
+        self, world: World, layout: EpisodeLayout, spec: ScenarioSpec, first: Snapshot
+    ) -> None:
+        """Use :meth:`start`; this only takes over a world already reset to ``layout``."""
+        self._world, self._layout, self._spec = world, layout, spec
+        self._snapshot = first
+        self._t0 = first.time
+        self._crowd = PedestrianCrowd(
+            layout.pedestrians, spec.street, spec.pedestrians.trigger_min_ego_speed_mps
+        )
+        world.move_pedestrians(self._crowd.positions())
+        self._steps: list[StepRecord] = []
+        self._k = 0  #: control steps taken
+        self._hit: str | None = None
+        self._outcome: str | None = TIMEOUT if spec.simulation.max_steps == 0 else None
+
+    @classmethod
+    def start(cls, world: World, layout: EpisodeLayout, spec: ScenarioSpec) -> Episode:
+        """Lay ``layout`` out in ``world``; the first snapshot is :attr:`snapshot`."""
+        return cls(world, layout, spec, world.reset(layout))
+
+    @property
+    def snapshot(self) -> Snapshot:
+        """The world now (the last snapshot once the ego has left the road)."""
+        return self._snapshot
+
+    @property
+    def layout(self) -> EpisodeLayout:
+        return self._layout
+
+    @property
+    def outcome(self) -> str | None:
+        """FINISHED, COLLISION or TIMEOUT once the episode is over, else None."""
+        return self._outcome
+
+    @property
+    def done(self) -> bool:
+        return self._outcome is not None
+
+    @property
+    def steps_taken(self) -> int:
+        return self._k
+
+    def advance(self, decision: Decision) -> Transition:
+        """Apply ``decision`` for one step; raises RuntimeError once :attr:`done`."""
+        if self.done:
+            raise RuntimeError(f"the episode is over ({self._outcome}); start a new one")
+        world, snap = self._world, self._snapshot
+        dt = self._spec.simulation.step_length_s
+        world.apply(decision.acceleration)
+        self._crowd.advance(
+            snap.time - self._t0, dt, snap.ego.s, snap.ego.speed, snap.ego.footprint.length
+        )
+        world.move_pedestrians(self._crowd.positions())
+        nxt = world.step()
+        self._k += 1
+        if nxt is None:  # the ego drove off the street's end
+            self._outcome = FINISHED
+            return Transition(snap, None, self._outcome)
+        nearest, gap = nearest_pedestrian(nxt)
+        record = StepRecord(
+            time=round(self._k * dt, 9),
+            s=nxt.ego.s,
+            speed=nxt.ego.speed,
+            acceleration=nxt.ego.acceleration,
+            commanded=decision.acceleration,
+            state=decision.state,
+            emergency=decision.emergency,
+            target=decision.target,
+            min_ped_gap=max(gap, 0.0),
+        )
+        self._steps.append(record)
+        self._snapshot = nxt
+        if gap < 0.0:
+            self._outcome, self._hit = COLLISION, nearest
+        elif nxt.ego.s >= nxt.road.end_s:
+            self._outcome = FINISHED
+        elif self._k >= self._spec.simulation.max_steps:
+            self._outcome = TIMEOUT
+        return Transition(nxt, record, self._outcome)
+
+    def result(self, controller: str) -> EpisodeResult:
+        """The finished episode's record, ``controller`` naming who drove."""
+        if not self.done:
+            raise RuntimeError("the episode is not over yet")
+        layout, dt = self._layout, self._spec.simulation.step_length_s
+        return EpisodeResult(
+            scenario=self._spec.name,
+            controller=controller,
+            seed=layout.seed,
+            outcome=self._outcome,
+            collided_with=self._hit,
+            end_time=round(self._k * dt, 9),
+            step_length=dt,
+            steps=tuple(self._steps),
+            n_parked=len(layout.parked),
+            n_pedestrians=len(layout.pedestrians),
+            n_crossing=sum(p.crosses for p in layout.pedestrians),
+        )
+
+
 def drive(
     world: World, layout: EpisodeLayout, spec: ScenarioSpec, controller: Controller, name: str
 ) -> EpisodeResult:
     """Run one episode of ``layout`` in ``world`` with ``controller``."""
-    sim = spec.simulation
-    dt = sim.step_length_s
-    snap = world.reset(layout)
-    t0 = snap.time
-    crowd = PedestrianCrowd(
-        layout.pedestrians, spec.street, spec.pedestrians.trigger_min_ego_speed_mps
-    )
-    world.move_pedestrians(crowd.positions())
+    episode = Episode.start(world, layout, spec)
     controller.reset()
-    steps: list[StepRecord] = []
-    outcome, hit = TIMEOUT, None
-    for k in range(sim.max_steps):
-        decision = controller.act(snap)
-        world.apply(decision.acceleration)
-        crowd.advance(snap.time - t0, dt, snap.ego.s, snap.ego.speed, snap.ego.footprint.length)
-        world.move_pedestrians(crowd.positions())
-        nxt = world.step()
-        if nxt is None:  # the ego drove off the street's end
-            outcome = FINISHED
-            break
-        nearest, gap = nearest_pedestrian(nxt)
-        steps.append(
-            StepRecord(
-                time=round((k + 1) * dt, 9),
-                s=nxt.ego.s,
-                speed=nxt.ego.speed,
-                acceleration=nxt.ego.acceleration,
-                commanded=decision.acceleration,
-                state=decision.state,
-                emergency=decision.emergency,
-                target=decision.target,
-                min_ped_gap=max(gap, 0.0),
-            )
-        )
-        snap = nxt
-        if gap < 0.0:
-            outcome, hit = COLLISION, nearest
-            break
-        if nxt.ego.s >= nxt.road.end_s:
-            outcome = FINISHED
-            break
-    else:
-        k = sim.max_steps - 1
-    return EpisodeResult(
-        scenario=spec.name,
-        controller=name,
-        seed=layout.seed,
-        outcome=outcome,
-        collided_with=hit,
-        end_time=round((k + 1) * dt, 9),
-        step_length=dt,
-        steps=tuple(steps),
-        n_parked=len(layout.parked),
-        n_pedestrians=len(layout.pedestrians),
-        n_crossing=sum(p.crosses for p in layout.pedestrians),
-    )
+    while not episode.done:
+        episode.advance(controller.act(episode.snapshot))
+    return episode.result(name)
 
 
 def run_episode(

@@ -73,6 +73,10 @@ class ControllerConfig:
         if self.yielding.a_yield_mps2 >= self.zones.a_max_mps2:
             raise ValueError("yielding.a_yield_mps2 must be below a_max = mu_road * g")
 
+    def reaction_time_s(self, dt: float) -> float:
+        """Sensing delay + actuation delay + one control step of ``dt`` [s]."""
+        return self.sensor.sensing_delay_s + self.zones.actuation_delay_s + dt
+
 
 def load_controller_config(path: str | Path) -> ControllerConfig:
     """Defaults overridden by a TOML file; unknown keys are errors naming them."""

@@ -23,7 +23,7 @@ from pedrisk_sumo.controllers.base import Decision
 from pedrisk_sumo.controllers.config import ControllerConfig
 from pedrisk_sumo.core import fsm
 from pedrisk_sumo.core.delay import DelayLine, delay_steps
-from pedrisk_sumo.core.estimator import emergence_probability, features, occluded_near
+from pedrisk_sumo.core.estimator import path_risk
 from pedrisk_sumo.core.lqr import cruise_step, gains, yield_step
 from pedrisk_sumo.core.perception import Perception, perceive
 from pedrisk_sumo.core.snapshot import Snapshot
@@ -57,10 +57,6 @@ class OcclusionAwareController:
         self.last_perception: Perception | None = None
 
     # -- pieces ------------------------------------------------------------
-    def _reaction_time(self, dt: float) -> float:
-        """Sensing delay + actuation delay + one control step [s]."""
-        return self.config.sensor.sensing_delay_s + self.config.zones.actuation_delay_s + dt
-
     def _drive_speed(self, state: str, snap: Snapshot, seen: Perception) -> float:
         limit = snap.road.speed_limit
         b = self.config.baselines
@@ -79,12 +75,7 @@ class OcclusionAwareController:
         zone, max risk in the discomfort zone) over [0, d_stop_comfort]."""
         cfg = self.config
         d = np.arange(0.0, zones.d_stop_comfort + 1e-9, cfg.fsm.delta_d_m)
-        s = snap.ego.s + d
-        risk = emergence_probability(
-            features(s, seen, snap.road, cfg.sensor.r_visible_m, cfg.estimator),
-            cfg.estimator.weights,
-        )
-        risk = np.where(occluded_near(s, seen, cfg.estimator.occlusion_window_m), risk, 0.0)
+        _, risk = path_risk(snap.ego.s + d, seen, snap.road, cfg.sensor.r_visible_m, cfg.estimator)
         danger = d <= zones.d_stop_min
         max_danger = float(risk[danger].max(initial=0.0))
         max_discomfort = float(risk[~danger].max(initial=0.0))
@@ -107,7 +98,7 @@ class OcclusionAwareController:
         )
         self.last_perception = seen
         ego, v = snap.ego, snap.ego.speed
-        t_reaction = self._reaction_time(dt)
+        t_reaction = cfg.reaction_time_s(dt)
 
         # e5-e8: a visible pedestrian to be yielded, and can the ego still yield?
         target = yield_target(

@@ -119,3 +119,14 @@ def occluded_near(s_points: np.ndarray, seen: Perception, window: float) -> np.n
     if len(hidden_s) == 0:
         return np.zeros(len(s_points), dtype=bool)
     return np.min(np.abs(s_points[:, None] - hidden_s[None, :]), axis=1) <= window
+
+
+def path_risk(
+    s_points: np.ndarray, seen: Perception, road: RoadView, r_visible: float, p: EstimatorParams
+) -> tuple[np.ndarray, np.ndarray]:
+    """Features z (eq. 2) and the emergence risk at path arc lengths
+    ``s_points``: eq. 1 where some kerb within ``p.occlusion_window_m`` is
+    hidden, 0 elsewhere (Algorithm 1's risk per look-ahead point)."""
+    z = features(s_points, seen, road, r_visible, p)
+    risk = emergence_probability(z, p.weights)
+    return z, np.where(occluded_near(s_points, seen, p.occlusion_window_m), risk, 0.0)
