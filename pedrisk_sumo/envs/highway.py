@@ -1,8 +1,10 @@
 """``pedrisk-highway-v0``: the environment on highway-env.
 
-The world is ``pedrisk_sumo.highway.HighwayStreetWorld`` (the highway-env
-adapter, imported when the environment is made); everything above it is
-:class:`PedRiskEnv`'s, the same as on SUMO.
+The world is :class:`pedrisk_sumo.highway.world.HighwayStreetWorld` over a
+``PedRiskStreetEnv`` made by ``pedrisk_sumo.highway.world.make_env`` (the
+highway-env adapter, imported when the environment is made); everything above
+it is :class:`PedRiskEnv`'s, the same as on SUMO. highway-env starts on the
+first ``reset`` and is closed in ``close``.
 """
 
 from __future__ import annotations
@@ -21,17 +23,15 @@ class PedRiskHighwayGymEnv(PedRiskEnv):
     def __init__(self, scenario: str | Path | ScenarioSpec = "sc2", **kwargs: Any) -> None:
         super().__init__(scenario, **kwargs)
         try:
-            from pedrisk_sumo.highway import HighwayStreetWorld
+            from pedrisk_sumo.highway import world
         except ImportError as exc:
             raise ImportError(
                 f"pedrisk-highway-v0 needs the highway-env adapter pedrisk_sumo.highway ({exc})"
             ) from exc
-        self._world_class = HighwayStreetWorld
+        self._highway = world
 
     def _open_world(self) -> World:
-        return self._world_class(self.scenario)
+        return self._highway.HighwayStreetWorld(self._highway.make_env(self.scenario))
 
     def _close_world(self, world: World) -> None:
-        close = getattr(world, "close", None)
-        if close is not None:
-            close()
+        world.env.close()

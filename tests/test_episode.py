@@ -1,0 +1,77 @@
+"""The episode stepper on a fake world (no simulator): outcomes and records."""
+
+import dataclasses
+
+import pytest
+
+from pedrisk_sumo.controllers import Decision
+from pedrisk_sumo.core.record import FINISHED, TIMEOUT
+from pedrisk_sumo.episode import Episode, drive
+from pedrisk_sumo.scenario.generator import generate
+from pedrisk_sumo.scenario.spec import SimulationSpec, load_scenario
+from tests.core.scenes import scene
+
+SPEC = dataclasses.replace(load_scenario("sc1"), simulation=SimulationSpec(time_limit_s=1.0))
+LAYOUT = dataclasses.replace(generate(SPEC, 0), parked=(), pedestrians=())
+
+
+class PointMass:
+    """The ego as a point mass on the straight street; leaves the road at ``leave_s``."""
+
+    def __init__(self, leave_s=float("inf")):
+        self.leave_s = leave_s
+
+    def reset(self, layout):
+        self.s, self.v, self.a, self.t = 10.0, 5.0, 0.0, 0.0
+        return self._snap()
+
+    def _snap(self):
+        snap = scene(ego_s=self.s, speed=self.v)
+        ego = dataclasses.replace(snap.ego, acceleration=self.a)
+        return dataclasses.replace(snap, time=self.t, ego=ego)
+
+    def apply(self, acceleration):
+        self.a = acceleration
+
+    def move_pedestrians(self, positions):
+        assert positions == ()
+
+    def step(self):
+        self.s += self.v * 0.1 + 0.5 * self.a * 0.01
+        self.v += self.a * 0.1
+        self.t += 0.1
+        return None if self.s >= self.leave_s else self._snap()
+
+
+class Hold:
+    def reset(self):
+        pass
+
+    def act(self, snap):
+        return Decision(0.0, "hold")
+
+
+def test_times_out_after_the_scenarios_max_steps():
+    episode = Episode.start(PointMass(), LAYOUT, SPEC)
+    while not episode.done:
+        moved = episode.advance(Decision(-1.0, "brake"))
+    assert moved.outcome == TIMEOUT and episode.steps_taken == SPEC.simulation.max_steps == 10
+    result = episode.result("brake")
+    assert len(result.steps) == 10 and result.end_time == 1.0
+    assert result.steps[-1].speed == pytest.approx(4.0)
+    with pytest.raises(RuntimeError, match="over"):
+        episode.advance(Decision(0.0, "brake"))
+
+
+def test_leaving_the_road_finishes_without_a_record_for_that_step():
+    # 5 m/s from s = 10: past 12.2 m during the fifth step
+    result = drive(PointMass(leave_s=12.2), LAYOUT, SPEC, Hold(), "hold")
+    assert result.outcome == FINISHED
+    assert len(result.steps) == 4 and result.end_time == 0.5
+    assert [s.time for s in result.steps] == [0.1, 0.2, 0.3, 0.4]
+
+
+def test_the_result_is_refused_while_the_episode_runs():
+    episode = Episode.start(PointMass(), LAYOUT, SPEC)
+    with pytest.raises(RuntimeError, match="not over"):
+        episode.result("x")
