@@ -22,16 +22,18 @@ class RewardConfig:
     #: netconvert writes the limit to 0.01 m/s (8.33 for 30 km/h, the ego's start speed).
     speeding_tolerance_mps: float = 0.01
     #: Per second and (m/s^2)^2 of acceleration [s^3/m^2]; chosen here: a 4 s
-    #: stop at the comfortable 2 m/s^2 costs 0.8, eight metres of progress.
-    comfort_per_mps2_sq_s: float = 0.05
+    #: stop at the comfortable 2 m/s^2 costs 0.32, about three metres of progress.
+    comfort_per_mps2_sq_s: float = 0.02
     #: Per second and (m/s^3)^2 of jerk [s^5/m^2]; chosen here: the paper's
-    #: comfortable jerk (0.9 m/s^3, sec. III-C) costs next to nothing (0.008 per
-    #: second), a jump from 0 to 2 m/s^2 within one 0.1 s step costs 0.4.
-    jerk_per_mps3_sq_s: float = 0.01
-    #: Per second at emergence risk 1 inside the danger zone [1/s]; chosen here:
-    #: about the progress of a second at the 30 km/h limit (0.83), so driving on
-    #: into a danger zone of risk near 1 does not pay, into one of low risk does.
-    risk_per_s: float = 1.0
+    #: comfortable jerk (0.9 m/s^3, sec. III-C) costs next to nothing (0.0008 per
+    #: second), a jump from 0 to 2 m/s^2 within one 0.1 s step costs 0.04.
+    jerk_per_mps3_sq_s: float = 0.001
+    #: Per metre driven at emergence risk 1 inside the danger zone [1/m]
+    #: (the risk the ego drives into where it could not stop in time); chosen
+    #: here: half the progress of the same metre, so a metre at high risk
+    #: earns half of one at none, and slowing (a shorter danger zone) earns
+    #: more. Per metre, not per second, so that waiting is not punished.
+    risk_per_m: float = 0.05
     #: Once, for hitting a pedestrian; chosen here: twice the progress of the
     #: whole street, so no amount of progress pays for a collision.
     collision: float = 20.0
@@ -43,7 +45,7 @@ class RewardConfig:
                 self.speeding_per_mps_s,
                 self.comfort_per_mps2_sq_s,
                 self.jerk_per_mps3_sq_s,
-                self.risk_per_s,
+                self.risk_per_m,
                 self.collision,
             )
             < 0
@@ -72,6 +74,6 @@ def reward_terms(
         * dt,
         "comfort": -cfg.comfort_per_mps2_sq_s * acceleration**2 * dt,
         "jerk": -cfg.jerk_per_mps3_sq_s * jerk**2 * dt,
-        "risk": -cfg.risk_per_s * danger_risk * dt,
+        "risk": -cfg.risk_per_m * danger_risk * progress_m,
         "collision": -cfg.collision if collision else 0.0,
     }

@@ -149,3 +149,30 @@ def test_async_vector_env_with_two_workers_matches_single_envs():
     finally:
         single.close()
     assert not np.array_equal(vec_obs[:, 0], vec_obs[:, 1])
+
+
+def episode_return(env, seed, policy):
+    env.reset(seed=seed)
+    total, done = 0.0, False
+    while not done:
+        _, reward, terminated, truncated, info = env.step(policy(env.unwrapped.snapshot))
+        total += reward
+        done = terminated or truncated
+    return total, info["outcome"]
+
+
+def test_the_reward_ranks_a_safe_finish_above_a_collision(env):
+    proposed, cruise = make_controller("proposed"), make_controller("cruise")
+    env.action_space.seed(0)
+    returns = {}
+    for name, policy in (
+        ("proposed", lambda snap: np.array([proposed.act(snap).acceleration])),
+        ("cruise", lambda snap: np.array([cruise.act(snap).acceleration])),
+        ("random", lambda snap: env.action_space.sample()),
+    ):
+        proposed.reset()
+        cruise.reset()
+        returns[name] = episode_return(env, 7, policy)
+    # on this street the proposed controller finishes, the others hit a pedestrian
+    assert [outcome for _, outcome in returns.values()] == ["finished", "collision", "collision"]
+    assert returns["proposed"][0] > 0.0 > returns["cruise"][0] > returns["random"][0]
