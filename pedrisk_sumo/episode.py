@@ -82,10 +82,17 @@ class Episode:
     """
 
     def __init__(
-        self, world: World, layout: EpisodeLayout, spec: ScenarioSpec, first: Snapshot
+        self,
+        world: World,
+        layout: EpisodeLayout,
+        spec: ScenarioSpec,
+        first: Snapshot,
+        *,
+        end_on_collision: bool = True,
     ) -> None:
         """Use :meth:`start`; this only takes over a world already reset to ``layout``."""
         self._world, self._layout, self._spec = world, layout, spec
+        self._end_on_collision = end_on_collision
         self._snapshot = first
         self._t0 = first.time
         self._crowd = PedestrianCrowd(
@@ -98,9 +105,15 @@ class Episode:
         self._outcome: str | None = TIMEOUT if spec.simulation.max_steps == 0 else None
 
     @classmethod
-    def start(cls, world: World, layout: EpisodeLayout, spec: ScenarioSpec) -> Episode:
-        """Lay ``layout`` out in ``world``; the first snapshot is :attr:`snapshot`."""
-        return cls(world, layout, spec, world.reset(layout))
+    def start(
+        cls, world: World, layout: EpisodeLayout, spec: ScenarioSpec, *, end_on_collision=True
+    ) -> Episode:
+        """Lay ``layout`` out in ``world``; the first snapshot is :attr:`snapshot`.
+
+        ``end_on_collision=False`` drives on through collisions (the first hit
+        is still recorded): the benchmark's bare loop, which must run whole
+        episodes with a driver that yields to nobody."""
+        return cls(world, layout, spec, world.reset(layout), end_on_collision=end_on_collision)
 
     @property
     def snapshot(self) -> Snapshot:
@@ -154,8 +167,10 @@ class Episode:
         )
         self._steps.append(record)
         self._snapshot = nxt
-        if gap < 0.0:
-            self._outcome, self._hit = COLLISION, nearest
+        if gap < 0.0 and self._hit is None:
+            self._hit = nearest
+        if gap < 0.0 and self._end_on_collision:
+            self._outcome = COLLISION
         elif nxt.ego.s >= nxt.road.end_s:
             self._outcome = FINISHED
         elif self._k >= self._spec.simulation.max_steps:
@@ -183,10 +198,16 @@ class Episode:
 
 
 def drive(
-    world: World, layout: EpisodeLayout, spec: ScenarioSpec, controller: Controller, name: str
+    world: World,
+    layout: EpisodeLayout,
+    spec: ScenarioSpec,
+    controller: Controller,
+    name: str,
+    *,
+    end_on_collision: bool = True,
 ) -> EpisodeResult:
     """Run one episode of ``layout`` in ``world`` with ``controller``."""
-    episode = Episode.start(world, layout, spec)
+    episode = Episode.start(world, layout, spec, end_on_collision=end_on_collision)
     controller.reset()
     while not episode.done:
         episode.advance(controller.act(episode.snapshot))

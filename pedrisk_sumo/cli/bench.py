@@ -2,7 +2,8 @@
 
 Runs, in one process and one run (so the figures are comparable), the same
 seeds with ``cruise`` (the bare SUMO loop: adapter, pedestrians, SUMO, no
-perception) and with each controller. ``ratio`` is a controller's full step
+perception; it drives every episode to the end, through the pedestrians it
+hits) and with each controller. ``ratio`` is a controller's full step
 cost over the bare step cost. ``--profile`` prints where the time goes.
 Benchmarks are not tests: nothing asserts a time.
 """
@@ -21,7 +22,7 @@ from collections.abc import Sequence
 
 from pedrisk_sumo.config import ConfigError, UnknownNameError
 from pedrisk_sumo.controllers import make_controller
-from pedrisk_sumo.episode import run_episode
+from pedrisk_sumo.episode import drive, run_episode
 from pedrisk_sumo.scenario.generator import generate
 from pedrisk_sumo.scenario.spec import load_scenario
 from pedrisk_sumo.seeding import episode_seed
@@ -35,12 +36,23 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
-def _measure(session, spec, name: str, seeds: Sequence[int]) -> tuple[float, int, int]:
+def _measure(
+    session, spec, name: str, seeds: Sequence[int], *, end_on_collision: bool = True
+) -> tuple[float, int, int]:
     """(seconds, steps, episodes) of running every seed with controller ``name``."""
+    world = SumoStreetWorld(session, spec)
     steps = 0
     start = time.perf_counter()
     for seed in seeds:
-        steps += len(run_episode(spec, name, seed, session=session, controller_name=name).steps)
+        result = drive(
+            world,
+            generate(spec, seed),
+            spec,
+            make_controller(name),
+            name,
+            end_on_collision=end_on_collision,
+        )
+        steps += len(result.steps)
     return time.perf_counter() - start, steps, len(seeds)
 
 
@@ -86,7 +98,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             print(out.getvalue())
             return 0
         reset_s = _reset_cost(session, spec, seeds)
-        bare_s, bare_steps, _ = _measure(session, spec, "cruise", seeds)
+        # The bare loop drives whole episodes: cruise yields to nobody, so it
+        # drives on through the pedestrians it hits (SUMO ignores them).
+        bare_s, bare_steps, _ = _measure(session, spec, "cruise", seeds, end_on_collision=False)
         results = {name: _measure(session, spec, name, seeds) for name in names}
     loop = len(seeds) * reset_s  # step costs exclude the episodes' set-up
     bare_ms = 1e3 * max(bare_s - loop, 0.0) / max(bare_steps, 1)
