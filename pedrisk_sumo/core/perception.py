@@ -20,7 +20,9 @@ ahead of the sensor); wider sensors with occlusion use the reference.
 
 from __future__ import annotations
 
+import functools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -62,12 +64,20 @@ class SensorParams:
 class Perception:
     """What the ego perceives at one instant."""
 
-    visible: Polygon  #: the visible region (network coordinates)
     vehicles: tuple[VehicleView, ...]  #: vehicles of which some part is visible
     pedestrians: tuple[PedestrianView, ...]  #: pedestrians of which some part is visible
     crosswalks: tuple[CrosswalkView, ...]  #: crosswalks within range ahead
     kerb_s: np.ndarray  #: arc lengths of the kerb samples ahead [m]
     kerb_hidden: np.ndarray  #: (2, n) bool: right / left kerb sample hidden
+    #: The visible region, or what builds it on first use (decisions never need it).
+    _visible: Polygon | Callable[[], Polygon]
+
+    @property
+    def visible(self) -> Polygon:
+        """The visible region (network coordinates), built on first use."""
+        if callable(self._visible):
+            object.__setattr__(self, "_visible", self._visible())  # a cache, not a change
+        return self._visible
 
     def hidden_stretches(self, side: int) -> list[tuple[float, float]]:
         """Hidden intervals (first, last hidden sample) of the right (0) or left (1) kerb [m]."""
@@ -198,6 +208,26 @@ class _Occluders:
             hi = np.where(parallel, np.where(inside, np.inf, -np.inf), hi)
         return lo.max(axis=1), hi.min(axis=1)
 
+    def range_crossings(self, r: float) -> np.ndarray:
+        """Angles (from the heading) where rectangle edges cross the circle of radius r."""
+        beyond = self.dist.max(axis=1) > r  # only rectangles reaching out of range
+        if not beyond.any():
+            return np.empty(0)
+        a = self.rel[beyond]
+        d = np.roll(a, -1, axis=1) - a
+        qa = np.einsum("mij,mij->mi", d, d)
+        qb = 2 * np.einsum("mij,mij->mi", a, d)
+        qc = np.einsum("mij,mij->mi", a, a) - r * r
+        disc = qb * qb - 4 * qa * qc
+        root = np.sqrt(np.maximum(disc, 0.0))
+        out = []
+        for sign in (-1.0, 1.0):
+            tq = (-qb + sign * root) / (2 * qa)
+            keep = (disc >= 0) & (tq >= 0.0) & (tq <= 1.0)
+            q = a[keep] + tq[keep][:, None] * d[keep]
+            out.append(self.angle_of(q[:, 0], q[:, 1]))
+        return np.concatenate(out)
+
     def hidden(self, px: np.ndarray, py: np.ndarray) -> np.ndarray:
         """True where the segment from the sensor to a point crosses a rectangle."""
         d = np.column_stack([px - self.x, py - self.y])
@@ -221,6 +251,41 @@ class _Occluders:
         first = np.argmin(dense, axis=1)
         dist = dense[np.arange(len(theta)), first]
         return dist, np.where(np.isfinite(dist), first, -1)
+
+
+def _circle_edge_angles(
+    occ: _Occluders, cx: np.ndarray, cy: np.ndarray, radius: np.ndarray
+) -> np.ndarray:
+    """Angles (from the heading) of the points where circles (sensor-relative
+    centres) cross rectangle edges; empty unless a disc overlaps a rectangle."""
+    if len(cx) == 0:
+        return np.empty(0)
+    # Candidates: circles that reach a rectangle's circumscribed circle.
+    centre = occ.rel.mean(axis=1)  # (m, 2)
+    reach = np.hypot(*(occ.rel[:, 0] - centre).T) + radius[:, None]  # (n, m)
+    near = (cx[:, None] - centre[:, 0]) ** 2 + (cy[:, None] - centre[:, 1]) ** 2 <= reach**2
+    if not near.any():
+        return np.empty(0)
+    n_i, m_i = np.nonzero(near)
+    a = occ.rel[m_i]  # (k, 4, 2): the candidate rectangles' corners
+    d = np.roll(a, -1, axis=1) - a
+    ac = a - np.stack([cx[n_i], cy[n_i]], axis=1)[:, None, :]
+    qa = np.sum(d * d, axis=-1)
+    qb = 2 * np.sum(ac * d, axis=-1)
+    qc = np.sum(ac * ac, axis=-1) - radius[n_i, None] ** 2
+    disc = qb * qb - 4 * qa * qc
+    root = np.sqrt(np.maximum(disc, 0.0))
+    out = []
+    for sign in (-1.0, 1.0):
+        tq = (-qb + sign * root) / (2 * qa)
+        keep = (disc >= 0) & (tq >= 0.0) & (tq <= 1.0)
+        q = a[keep] + tq[keep][:, None] * d[keep]
+        out.append(occ.angle_of(q[:, 0], q[:, 1]))
+    return np.concatenate(out)
+
+
+def _star_polygon(occ: _Occluders, p: SensorParams) -> Polygon:
+    return visible_star(occ, p)[0]
 
 
 def hidden_points(x: float, y: float, corners: np.ndarray, px: np.ndarray, py: np.ndarray):
@@ -254,26 +319,11 @@ def visible_star(occ: _Occluders, p: SensorParams) -> tuple[Polygon, np.ndarray]
     rel, ang = occ.rel, occ.ang
     m = len(rel)
     rows = np.arange(m)
-    # Where vehicle edges cross the range circle (only rectangles reaching out of range).
-    crossing = []
-    beyond = occ.dist.max(axis=1) > r
-    if beyond.any():
-        a = rel[beyond]
-        d = np.roll(a, -1, axis=1) - a
-        qa = np.einsum("mij,mij->mi", d, d)
-        qb = 2 * np.einsum("mij,mij->mi", a, d)
-        qc = np.einsum("mij,mij->mi", a, a) - r * r
-        disc = qb * qb - 4 * qa * qc
-        root = np.sqrt(np.maximum(disc, 0.0))
-        for sign in (-1.0, 1.0):
-            tq = (-qb + sign * root) / (2 * qa)
-            keep = (disc >= 0) & (tq >= 0.0) & (tq <= 1.0)
-            q = a[keep] + tq[keep][:, None] * d[keep]
-            crossing.append(occ.angle_of(q[:, 0], q[:, 1]))
+    crossing = occ.range_crossings(r)
     arc = np.linspace(-half, half, p.arc_points)
     inner = np.ones(ang.shape, dtype=bool)  # corners that are not outermost
     inner[rows, occ.lo_i] = inner[rows, occ.hi_i] = False
-    plain = np.concatenate([arc, occ.unwrap(ang[inner], 0.0), *crossing])
+    plain = np.concatenate([arc, occ.unwrap(ang[inner], 0.0), crossing])
     plain = plain[(plain >= -half) & (plain <= half)]
     # Cast: plain angles once; each rectangle's outermost corners twice
     # (with and without that rectangle), in the order the sweep meets them.
@@ -306,6 +356,72 @@ def visible_star(occ: _Occluders, p: SensorParams) -> tuple[Polygon, np.ndarray]
     )
     step = np.hypot(*np.diff(ring, axis=0).T)
     return Polygon(ring[np.concatenate([[True], step > 1e-9])]), seen  # no repeated points
+
+
+def seen_by_rays(
+    occ: _Occluders, p: SensorParams, px: np.ndarray, py: np.ndarray, radius: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Which rectangles and which discs (pedestrians) the sensor sees, by casting rays.
+
+    A rectangle or disc is seen if some part of it is within range and the
+    viewing angle and no rectangle is in front of it along the ray. Its seen
+    angles form intervals whose ends are among: its own outermost angles
+    within range, the edges of the viewing angle, the outermost corners of
+    the rectangles (a ray grazing one sees past it: it is cast without that
+    rectangle) and, for rectangles, where their edges leave the range. The
+    rays are cast at exactly those angles. (Two disjoint convex shapes are in
+    the same order along every ray that meets both, which is what makes the
+    ends enough.)
+    """
+    half, r = math.radians(p.fov_deg) / 2, p.r_visible_m
+    m = len(occ.rel)
+    rows = np.arange(m)
+    tol = 1e-9  #: [m], [rad]: rounding of the cast geometry
+    # Discs: centre distance and angle, and the half-width of their in-range part.
+    dx, dy = px - occ.x, py - occ.y
+    dist = np.hypot(dx, dy)
+    phi = occ.angle_of(dx, dy)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tangent = np.arcsin(np.clip(radius / dist, 0.0, 1.0))
+        arc = np.arccos(np.clip((dist**2 + r * r - radius**2) / (2 * dist * r), -1.0, 1.0))
+    alpha = np.where(r * r >= dist**2 - radius**2, tangent, arc)
+    p_lo, p_hi = np.maximum(phi - alpha, -half), np.minimum(phi + alpha, half)
+    p_ok = (dist - radius <= r) & (p_lo <= p_hi)
+    # The rays.
+    crossing = occ.range_crossings(r)
+    crossing = crossing[(crossing >= -half) & (crossing <= half)]
+    tangents = occ.unwrap(np.concatenate([occ.lo, occ.hi]), 0.0)
+    t_in_fov = (tangents >= -half) & (tangents <= half)
+    own = np.concatenate([rows, rows])[t_in_fov]
+    corner_i = np.concatenate([occ.lo_i, occ.hi_i])[t_in_fov]
+    # A disc that overlaps a rectangle: its seen part may end where their outlines cross.
+    overlaps = _circle_edge_angles(occ, dx[p_ok], dy[p_ok], radius[p_ok])
+    overlaps = overlaps[(overlaps >= -half) & (overlaps <= half)]
+    theta = np.concatenate(
+        [[-half, half], crossing, tangents[t_in_fov], p_lo[p_ok], p_hi[p_ok], overlaps]
+    )
+    n_before = 2 + len(crossing)
+    skip = np.full(len(theta), -1)
+    skip[n_before : n_before + len(own)] = own  # the grazed rectangle is left out
+    first_dist, first = occ.depth(theta, skip)
+    # Rectangles: met first within range by some ray, or grazed at a corner nothing hides.
+    seen_rect = np.zeros(m, dtype=bool)
+    seen_rect[first[(first >= 0) & (first_dist <= r + tol)]] = True
+    corner_dist = occ.dist[own, corner_i]
+    beyond = first_dist[n_before : n_before + len(own)]
+    seen_rect[own[corner_dist <= np.minimum(beyond, r + tol)]] = True
+    # Discs: where a ray within a disc's interval enters it before anything else.
+    depth = np.minimum(first_dist, r)
+    rel = theta[None, :] - phi[:, None]  # (discs, rays)
+    within = (rel >= p_lo[:, None] - phi[:, None] - tol) & (
+        rel <= p_hi[:, None] - phi[:, None] + tol
+    )
+    d = dist[:, None]
+    entry = d * np.cos(rel) - np.sqrt(
+        np.maximum(radius[:, None] ** 2 - (d * np.sin(rel)) ** 2, 0.0)
+    )
+    seen_disc = np.any(within & p_ok[:, None] & (entry <= depth[None, :] + tol), axis=1)
+    return seen_rect, seen_disc | (dist <= radius)
 
 
 def perceive(
@@ -341,9 +457,17 @@ def _perceive(snapshot: Snapshot, p: SensorParams, occlusion: bool, fast: bool) 
     occluding = occlusion and bool(near)
     heading = ego.footprint.heading
     occluders = _Occluders(x, y, heading, corners) if occluding and fast else None
-    hidden_by_vehicles = seen_vehicles = None
+    hidden_by_vehicles = seen_vehicles = seen_pedestrians = None
     if occluders is not None:
-        visible, seen_vehicles = visible_star(occluders, p)
+        visible = functools.partial(_star_polygon, occluders, p)  # built only if asked for
+        peds = snapshot.pedestrians
+        seen_vehicles, seen_pedestrians = seen_by_rays(
+            occluders,
+            p,
+            np.array([q.x for q in peds]),
+            np.array([q.y for q in peds]),
+            np.array([q.radius for q in peds]),
+        )
     elif occluding:
         hidden_by_vehicles = shapely.union_all(shadows(x, y, corners, 2.0 * p.r_visible_m))
         visible = sensor_sector(x, y, heading, p).difference(hidden_by_vehicles)
@@ -359,11 +483,12 @@ def _perceive(snapshot: Snapshot, p: SensorParams, occlusion: bool, fast: bool) 
         vehicles = tuple(v for v, ok in zip(near, touched.tolist(), strict=True) if ok)
     pedestrians: tuple[PedestrianView, ...] = ()
     if snapshot.pedestrians:
-        centres = shapely.points([(q.x, q.y) for q in snapshot.pedestrians])
-        radii = np.array([q.radius for q in snapshot.pedestrians])
-        inside = shapely.dwithin(visible, centres, radii)
+        if seen_pedestrians is None:
+            centres = shapely.points([(q.x, q.y) for q in snapshot.pedestrians])
+            radii = np.array([q.radius for q in snapshot.pedestrians])
+            seen_pedestrians = shapely.dwithin(visible, centres, radii)
         pedestrians = tuple(
-            q for q, ok in zip(snapshot.pedestrians, inside.tolist(), strict=True) if ok
+            q for q, ok in zip(snapshot.pedestrians, seen_pedestrians.tolist(), strict=True) if ok
         )
     s0 = ego.s
     crosswalks = tuple(
@@ -386,4 +511,4 @@ def _perceive(snapshot: Snapshot, p: SensorParams, occlusion: bool, fast: bool) 
         elif occluding:
             hidden |= shapely.contains_xy(hidden_by_vehicles, pts[:, 0], pts[:, 1])
         hidden = hidden.reshape(2, n)
-    return Perception(visible, vehicles, pedestrians, crosswalks, kerb_s, hidden)
+    return Perception(vehicles, pedestrians, crosswalks, kerb_s, hidden, visible)
