@@ -89,7 +89,7 @@ def features(
     path = road.path
     parked = [v for v in seen.vehicles if v.parked]
     if parked:
-        centres = np.array([path.project(v.footprint.x, v.footprint.y)[0] for v in parked])
+        centres = np.array([path.project_static(v.footprint.x, v.footprint.y)[0] for v in parked])
         half = np.array([0.5 * v.footprint.length for v in parked])
         gap = np.abs(s_points[:, None] - centres[None, :])
         z[:, 1] = np.minimum(np.sum(gap <= p.parked_window_m, axis=1) / p.parked_full, 1.0)

@@ -142,6 +142,20 @@ class PathFrame:
                 best, s_best, l_best = d2, s0 + t, ux * ry - uy * rx
         return s_best, l_best
 
+    @cached_property
+    def _memo(self) -> dict[tuple[float, float], tuple[float, float]]:
+        return {}
+
+    def project_static(self, x: float, y: float) -> tuple[float, float]:
+        """:meth:`project`, remembered per point: for things that do not move
+        (parked cars), projected again every step. Memory grows with the
+        number of distinct points; use :meth:`project` for moving ones."""
+        key = (x, y)
+        out = self._memo.get(key)
+        if out is None:
+            out = self._memo[key] = self.project(x, y)
+        return out
+
     def project_many(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Vectorised :meth:`project`: arc lengths and lateral offsets of an (n, 2) array."""
         pts, unit, seg_len, s0 = self._arrays

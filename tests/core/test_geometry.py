@@ -115,3 +115,10 @@ def test_vectorised_distances_match_distance_to():
     for x, y in rng.uniform(-30, 30, (50, 2)):
         expected = [f.distance_to(x, y) for f in rects]
         assert distances_to(corners, x, y) == pytest.approx(expected, abs=1e-9)
+
+
+def test_project_static_remembers_and_equals_project():
+    path = PathFrame(((0.0, 0.0), (10.0, 0.0), (20.0, 5.0)))
+    assert path.project_static(12.0, 3.0) == path.project(12.0, 3.0)
+    assert path.project_static(12.0, 3.0) == path.project(12.0, 3.0)
+    assert len(path._memo) == 1
