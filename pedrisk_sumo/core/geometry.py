@@ -64,11 +64,15 @@ class Footprint:
 class PathFrame:
     """A polyline (the ego's lane centreline) used as a curvilinear frame.
 
-    ``s`` is the arc length from the first point, ``l`` the signed lateral
-    offset, positive to the left of the direction of travel.
+    ``s`` is the arc length along the path, counted from ``s_start`` at the
+    first point; ``l`` the signed lateral offset, positive to the left of the
+    direction of travel. ``s_start`` lets an adapter keep a moving window of a
+    long route in one frame: a window that starts further along the route keeps
+    the arc lengths of the points it shares with the previous window.
     """
 
     points: tuple[tuple[float, float], ...]
+    s_start: float = 0.0  #: arc length of the first point [m]
 
     def __post_init__(self) -> None:
         if len(self.points) < 2:
@@ -83,12 +87,18 @@ class PathFrame:
         if not keep.all():  # drop zero-length segments (repeated points)
             pts = np.vstack([pts[0], pts[1:][keep]])
             seg, seg_len = seg[keep], seg_len[keep]
-        s0 = np.concatenate([[0.0], np.cumsum(seg_len)])
+        s0 = self.s_start + np.concatenate([[0.0], np.cumsum(seg_len)])
         return pts, seg / seg_len[:, None], seg_len, s0
 
     @property
     def length(self) -> float:
         """Total arc length [m]."""
+        s0 = self._arrays[3]
+        return float(s0[-1] - s0[0])
+
+    @property
+    def s_end(self) -> float:
+        """Arc length of the last point, ``s_start + length`` [m]."""
         return float(self._arrays[3][-1])
 
     def project(self, x: float, y: float) -> tuple[float, float]:

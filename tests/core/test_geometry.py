@@ -53,3 +53,17 @@ def test_vectorised_points_match_point():
     expected = [bent.point(float(a), float(b)) for a, b in zip(s, lat, strict=True)]
     assert bent.points_at(s, lat) == pytest.approx(np.array(expected))
     assert bent.points_at(s, 1.5)[:, 1] == pytest.approx([bent.point(float(a), 1.5)[1] for a in s])
+
+
+def test_a_path_starting_further_along_keeps_the_shared_arc_lengths():
+    import numpy as np
+
+    whole = PathFrame(((0.0, 0.0), (10.0, 0.0), (10.0, 10.0), (20.0, 10.0)))
+    window = PathFrame(((10.0, 0.0), (10.0, 10.0), (20.0, 10.0)), s_start=10.0)
+    assert (window.length, window.s_end) == pytest.approx((20.0, 30.0))
+    for x, y in [(11.0, 4.0), (9.0, 7.5), (15.0, 9.0), (25.0, 11.0)]:
+        assert window.project(x, y) == pytest.approx(whole.project(x, y))
+    s = np.linspace(10.0, 32.0, 23)
+    assert window.points_at(s, -0.7) == pytest.approx(whole.points_at(s, -0.7))
+    assert window.heading(12.0) == pytest.approx(whole.heading(12.0))
+    assert window.point(10.0) == pytest.approx((10.0, 0.0))
