@@ -1,10 +1,12 @@
-"""Building the street's ``.net.xml`` from the plain-XML sources with netconvert.
+"""Building ``.net.xml`` files from the plain-XML sources with netconvert.
 
-The sources live in ``sumo_nets/`` (``street.nod.xml``, ``street.edg.xml``,
-``street.con.xml``). The crosswalk's position and width are scenario
-parameters, written into copies of the sources before netconvert runs. Built
-nets are cached by a hash of (sources, parameters, netconvert options, SUMO
-version) and written atomically, so parallel workers may build concurrently.
+The sources live in ``sumo_nets/``: the paper's street (``street.nod.xml``,
+``street.edg.xml``, ``street.con.xml``; the crosswalk's position and width are
+scenario parameters, written into copies of the sources before netconvert
+runs) and the grid of the attach example (``grid.nod.xml``, ``grid.edg.xml``).
+Built nets are cached by a hash of (sources, parameters, netconvert options,
+SUMO version) and written atomically, so parallel workers may build
+concurrently.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ import os
 import subprocess
 import tempfile
 import xml.etree.ElementTree as ET
+from collections.abc import Callable
 from pathlib import Path
 
 from pedrisk_sumo import paths
@@ -35,6 +38,22 @@ NETCONVERT_OPTIONS = (
     "--output.street-names",
     "false",
 )
+
+
+#: netconvert options of the grid: as the street's, but netconvert guesses a
+#: crossing over every road at every junction (the grid's crossings).
+GRID_NETCONVERT_OPTIONS = (
+    "--no-turnarounds",
+    "--walkingareas",
+    "--crossings.guess",
+    "true",
+    "--sidewalks.guess",
+    "false",
+    "--no-warnings",
+    "--output.street-names",
+    "false",
+)
+GRID_SOURCES = ("grid.nod.xml", "grid.edg.xml")
 
 
 class NetFileError(ValueError):
@@ -81,38 +100,72 @@ def street_sources(street: StreetGeometry) -> dict[str, bytes]:
 
 def netconvert(sources_dir: Path, output: Path) -> None:
     """Run netconvert on the three sources in ``sources_dir``."""
-    cmd = [
-        binary("netconvert"),
-        "--node-files",
-        str(sources_dir / "street.nod.xml"),
-        "--edge-files",
-        str(sources_dir / "street.edg.xml"),
-        "--connection-files",
-        str(sources_dir / "street.con.xml"),
-        *NETCONVERT_OPTIONS,
-        "--output-file",
-        str(output),
-    ]
-    result = subprocess.run(cmd, capture_output=True, text=True)
-    if result.returncode != 0:
-        raise RuntimeError(f"netconvert failed: {result.stderr.strip() or result.stdout.strip()}")
+    _run_netconvert(
+        [
+            "--node-files",
+            str(sources_dir / "street.nod.xml"),
+            "--edge-files",
+            str(sources_dir / "street.edg.xml"),
+            "--connection-files",
+            str(sources_dir / "street.con.xml"),
+            *NETCONVERT_OPTIONS,
+            "--output-file",
+            str(output),
+        ]
+    )
 
 
 def street_net(street: StreetGeometry) -> Path:
     """Path of the built net for this street geometry (built and cached on demand)."""
-    sources = street_sources(street)
+    return _cached_net("street", street_sources(street), NETCONVERT_OPTIONS, netconvert)
+
+
+def grid_net() -> Path:
+    """Path of the built grid net of the attach example (built and cached on demand)."""
+    src = paths.nets_dir()
+    sources = {name: (src / name).read_bytes() for name in GRID_SOURCES}
+
+    def build(sources_dir: Path, output: Path) -> None:
+        _run_netconvert(
+            [
+                "--node-files",
+                str(sources_dir / "grid.nod.xml"),
+                "--edge-files",
+                str(sources_dir / "grid.edg.xml"),
+                *GRID_NETCONVERT_OPTIONS,
+                "--output-file",
+                str(output),
+            ]
+        )
+
+    return _cached_net("grid", sources, GRID_NETCONVERT_OPTIONS, build)
+
+
+def _run_netconvert(args: list[str]) -> None:
+    result = subprocess.run([binary("netconvert"), *args], capture_output=True, text=True)
+    if result.returncode != 0:
+        raise RuntimeError(f"netconvert failed: {result.stderr.strip() or result.stdout.strip()}")
+
+
+def _cached_net(
+    stem: str,
+    sources: dict[str, bytes],
+    options: tuple[str, ...],
+    build: Callable[[Path, Path], None],
+) -> Path:
+    """``<cache>/<stem>-<hash>.net.xml``, built by ``build(sources_dir, output)`` if missing."""
     digest = hashlib.sha256()
-    for name in SOURCES:
-        digest.update(name.encode() + b"\0" + sources[name] + b"\0")
-    digest.update(" ".join(NETCONVERT_OPTIONS).encode() + sumo_version().encode())
-    target = paths.cache_dir() / f"street-{digest.hexdigest()[:16]}.net.xml"
+    for name, data in sources.items():  # in the sources' order: the street's hash is unchanged
+        digest.update(name.encode() + b"\0" + data + b"\0")
+    digest.update(" ".join(options).encode() + sumo_version().encode())
+    target = paths.cache_dir() / f"{stem}-{digest.hexdigest()[:16]}.net.xml"
     if target.is_file():
         return target
     with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
         tmp_dir = Path(tmp)
         for name, data in sources.items():
             (tmp_dir / name).write_bytes(data)
-        built = tmp_dir / "street.net.xml"
-        netconvert(tmp_dir, built)
+        built = tmp_dir / f"{stem}.net.xml"
+        build(tmp_dir, built)
         os.replace(built, target)  # atomic: concurrent builders write identical files
     return target
