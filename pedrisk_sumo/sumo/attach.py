@@ -1,0 +1,256 @@
+"""Run a controller on one vehicle of any SUMO simulation: :func:`attach_controller`.
+
+The user owns the simulation (net, routes, other traffic, the stepping loop);
+this module adds a TraCI ``StepListener`` that, after every
+``simulationStep``, reads the world around the ego
+(:class:`~pedrisk_sumo.sumo.route_view.RouteReader`), asks the controller and
+commands the ego with ``vehicle.setAcceleration`` for the next step. The same
+code runs on the ``traci`` module, a ``traci`` connection and ``libsumo``
+(all three have ``addStepListener``). See ``docs/attach.md``.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping
+from typing import Any
+
+from traci.step import StepListener
+
+from pedrisk_sumo.config import ConfigError, build
+from pedrisk_sumo.controllers import (
+    Controller,
+    ControllerConfig,
+    Decision,
+    load_controller_config,
+    make_controller,
+)
+from pedrisk_sumo.core.snapshot import Snapshot
+from pedrisk_sumo.sumo.route_view import RouteReader
+from pedrisk_sumo.sumo.world import SPEED_MODE_RAW
+
+#: Lane-change mode while attached: strategic changes only (bits 0-1 = 1, so
+#: the ego still changes lanes where its route needs it), no cooperative,
+#: speed-gain or keep-right changes (bits 2-7 = 0: those are the changes that
+#: take a vehicle round a parked car or into a right-hand lane), and SUMO's
+#: defaults for TraCI requests and the sublane model (bits 8-9 = 2,
+#: bits 10-11 = 1). SUMO's default mode is 1621.
+LANE_CHANGE_MODE_STRATEGIC = 0b01_10_00_00_00_01
+
+#: The path window reaches this many sensor ranges past the end of the ego's
+#: lane; chosen here: the sensor range and as much again, for the risk scan's
+#: comfortable stopping distance (about 52 m at 50 km/h with the defaults).
+LOOKAHEAD_SENSOR_RANGES = 2.0
+
+#: Attributes a TraCI-like connection must have.
+_NEEDED = ("addStepListener", "removeStepListener", "simulation", "vehicle", "lane", "edge")
+_NEEDED += ("junction", "person")
+
+#: Why a listener stopped (``AttachedController.stop_reason``).
+DETACHED, ARRIVED, VANISHED, RELOADED, REMOVED = (
+    "detached",
+    "arrived",
+    "left the simulation",
+    "simulation reloaded",
+    "listener removed",
+)
+
+
+class AttachError(ValueError):
+    """attach_controller cannot attach: the message names the problem."""
+
+
+def controller_config(config: Any) -> ControllerConfig:
+    """None (defaults), a ControllerConfig, a mapping (the TOML layout) or a TOML path."""
+    if config is None:
+        return ControllerConfig()
+    if isinstance(config, ControllerConfig):
+        return config
+    if isinstance(config, Mapping):
+        try:
+            return build(ControllerConfig, config)
+        except ConfigError as exc:
+            raise ConfigError(f"config: {exc}") from None
+    if isinstance(config, str | os.PathLike):
+        return load_controller_config(config)
+    raise TypeError(
+        "config must be None, a ControllerConfig, a dict or a TOML path, "
+        f"not {type(config).__name__}"
+    )
+
+
+def attach_controller(
+    conn: Any, ego_id: str, controller: str | Controller = "proposed", config: Any = None
+) -> AttachedController:
+    """Let ``controller`` drive vehicle ``ego_id``'s speed from the next step on.
+
+    ``conn`` is the ``traci`` module, a ``traci`` connection or the ``libsumo``
+    module, with the simulation running and ``ego_id`` in it. ``controller`` is
+    a registered name (``proposed``, ``b1``, ... see
+    :func:`~pedrisk_sumo.controllers.controller_names`) or any object with
+    ``reset()`` and ``act(snapshot) -> Decision``. ``config`` (None, a
+    :class:`~pedrisk_sumo.controllers.ControllerConfig`, a dict in the TOML
+    layout or a TOML path; strict) configures a named controller and sets the
+    sensor range the world is read in; with a controller object it may only
+    set that range.
+
+    Sets the ego's speed mode to 32 (SUMO's checks off: the commanded
+    acceleration is realised) and its lane-change mode to
+    :data:`LANE_CHANGE_MODE_STRATEGIC`; :meth:`AttachedController.detach`
+    restores both. Decides once at once, so the very next step is controlled.
+    Returns the handle.
+    """
+    missing = [name for name in _NEEDED if not hasattr(conn, name)]
+    if missing:
+        raise TypeError(
+            "conn must be the traci module, a traci connection or the libsumo module; "
+            f"{_describe(conn)} has no {', '.join(missing)}"
+        )
+    own = getattr(controller, "config", None)
+    cfg = own if config is None and isinstance(own, ControllerConfig) else controller_config(config)
+    if isinstance(controller, str):
+        ctrl, name = make_controller(controller, cfg), controller
+    elif callable(getattr(controller, "act", None)) and callable(getattr(controller, "reset", None)):
+        ctrl, name = controller, type(controller).__name__
+    else:
+        raise TypeError(
+            "controller must be a registered name or an object with reset() and act(snapshot)"
+        )
+    running = conn.vehicle.getIDList()
+    if ego_id not in running:
+        pending = ego_id in conn.simulation.getPendingVehicles()
+        raise AttachError(
+            f"vehicle {ego_id!r} is not in the simulation"
+            + (
+                " (it has not departed yet; attach once it has)"
+                if pending
+                else f" ({len(running)} vehicles running"
+                + (f", e.g. {', '.join(sorted(running)[:5])})" if running else ")")
+            )
+        )
+    return AttachedController(conn, ego_id, ctrl, name, cfg)
+
+
+def _describe(obj: Any) -> str:
+    name = getattr(obj, "__name__", None)
+    return f"module {name!r}" if name else f"a {type(obj).__name__} object"
+
+
+class AttachedController:
+    """The handle of an attached controller: its last decision and :meth:`detach`."""
+
+    def __init__(
+        self, conn: Any, ego_id: str, controller: Controller, name: str, cfg: ControllerConfig
+    ) -> None:
+        self.conn = conn
+        self.ego_id = ego_id
+        self.controller = controller
+        self.controller_name = name
+        self.decision: Decision | None = None  #: the last decision
+        self.snapshot: Snapshot | None = None  #: the snapshot it was made on
+        self.steps = 0  #: decisions made
+        self.stop_reason: str | None = None  #: why it stopped (None while active)
+        self._reader = RouteReader(
+            conn,
+            ego_id,
+            cfg.sensor.r_visible_m,
+            LOOKAHEAD_SENSOR_RANGES * cfg.sensor.r_visible_m,
+            cfg.zones.a_comfort_mps2,
+            cfg.zones.t_ramp_comfort_s,
+        )
+        vehicle = conn.vehicle
+        self._saved_modes = (vehicle.getSpeedMode(ego_id), vehicle.getLaneChangeMode(ego_id))
+        self._last_time = conn.simulation.getTime()
+        vehicle.setSpeedMode(ego_id, SPEED_MODE_RAW)
+        vehicle.setLaneChangeMode(ego_id, LANE_CHANGE_MODE_STRATEGIC)
+        controller.reset()
+        self._decide()
+        self._listener = _Listener(self)
+        self._listener_id = conn.addStepListener(self._listener)
+        if self._listener_id is None:  # traci only warns
+            raise RuntimeError("conn.addStepListener did not accept the listener")
+
+    # -- what the user reads ------------------------------------------------
+    @property
+    def active(self) -> bool:
+        """True while the controller drives the ego."""
+        return self.stop_reason is None
+
+    @property
+    def state(self) -> str | None:
+        """The last decision's FSM state (``normal``, ``steady``, ``cautious``,
+        ``yielding``, ``emergency``; a controller's own name for others)."""
+        return self.decision.state if self.decision else None
+
+    @property
+    def acceleration(self) -> float | None:
+        """The last commanded acceleration [m/s^2]."""
+        return self.decision.acceleration if self.decision else None
+
+    @property
+    def risk(self) -> float:
+        """The last decision's emergence risk: the larger of the danger- and
+        discomfort-zone maxima (0 for controllers that report none)."""
+        d = self.decision.diagnostics if self.decision else {}
+        return max(d.get("risk_danger", 0.0), d.get("risk_discomfort", 0.0))
+
+    @property
+    def window_lanes(self) -> tuple[str, ...]:
+        """The lanes of the path frame now, in driving order."""
+        return self._reader.window_lanes
+
+    def detach(self) -> None:
+        """Stop controlling: remove the listener and give the ego back to SUMO
+        with its speed and lane-change modes as they were. Safe to call twice,
+        and after the ego has left. Not from inside another StepListener."""
+        if not self.active:
+            return
+        self._stop(DETACHED)
+        conn, ego = self.conn, self.ego_id
+        if ego in conn.vehicle.getIDList():
+            speed_mode, lane_change_mode = self._saved_modes
+            conn.vehicle.setSpeedMode(ego, speed_mode)
+            conn.vehicle.setLaneChangeMode(ego, lane_change_mode)
+        conn.removeStepListener(self._listener_id)
+
+    # -- the step -------------------------------------------------------------
+    def _decide(self) -> None:
+        snap = self._reader.snapshot()
+        decision = self.controller.act(snap)
+        self.conn.vehicle.setAcceleration(self.ego_id, decision.acceleration, snap.step_length)
+        self.snapshot, self.decision = snap, decision
+        self.steps += 1
+
+    def _on_step(self) -> bool:
+        """After each simulation step; False removes the listener."""
+        if not self.active:
+            return False
+        conn = self.conn
+        now = conn.simulation.getTime()
+        if now < self._last_time:  # a new simulation (load, or libsumo restarted)
+            self._stop(RELOADED)
+            return False
+        self._last_time = now
+        if self.ego_id not in conn.vehicle.getIDList():
+            arrived = self.ego_id in conn.simulation.getArrivedIDList()
+            self._stop(ARRIVED if arrived else VANISHED)
+            return False
+        self._decide()
+        return True
+
+    def _stop(self, reason: str) -> None:
+        if self.stop_reason is None:
+            self.stop_reason = reason
+
+
+class _Listener(StepListener):
+    """The TraCI hook: forwards ``step`` to the handle."""
+
+    def __init__(self, handle: AttachedController) -> None:
+        self._handle = handle
+
+    def step(self, t: float = 0) -> bool:
+        return self._handle._on_step()
+
+    def cleanUp(self) -> None:  # noqa: N802 - traci's name
+        self._handle._stop(REMOVED)
