@@ -3,7 +3,8 @@
 The sources live in ``sumo_nets/``: the paper's street (``street.nod.xml``,
 ``street.edg.xml``, ``street.con.xml``; the crosswalk's position and width are
 scenario parameters, written into copies of the sources before netconvert
-runs) and the grid of the attach example (``grid.nod.xml``, ``grid.edg.xml``).
+runs) and the grid of the attach example (``grid.nod.xml``, ``grid.edg.xml``,
+``grid.con.xml``).
 Built nets are cached by a hash of (sources, parameters, netconvert options,
 SUMO version) and written atomically, so parallel workers may build
 concurrently.
@@ -41,7 +42,7 @@ NETCONVERT_OPTIONS = (
 
 
 #: netconvert options of the grid: as the street's, but netconvert guesses a
-#: crossing over every road at every junction (the grid's crossings).
+#: crossing over every road at every junction that grid.con.xml leaves out.
 GRID_NETCONVERT_OPTIONS = (
     "--no-turnarounds",
     "--walkingareas",
@@ -53,7 +54,7 @@ GRID_NETCONVERT_OPTIONS = (
     "--output.street-names",
     "false",
 )
-GRID_SOURCES = ("grid.nod.xml", "grid.edg.xml")
+GRID_SOURCES = ("grid.nod.xml", "grid.edg.xml", "grid.con.xml")
 
 
 class NetFileError(ValueError):
@@ -132,6 +133,8 @@ def grid_net() -> Path:
                 str(sources_dir / "grid.nod.xml"),
                 "--edge-files",
                 str(sources_dir / "grid.edg.xml"),
+                "--connection-files",
+                str(sources_dir / "grid.con.xml"),
                 *GRID_NETCONVERT_OPTIONS,
                 "--output-file",
                 str(output),
