@@ -1,8 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Zebra crossings (priority="true": pedestrians go first, as on the street)
      over both roads of each turn on the ego's route in grid.rou.xml; netconvert
-     guesses the grid's other crossings, without priority (pedestrians wait for
-     a gap). Width 4 m, as the street's default crosswalk. -->
+     guesses the crossings of the other junctions, without priority
+     (pedestrians wait for a gap there). Width 4 m, as the street's default crosswalk. -->
 <connections>
     <crossing node="j10" edges="j00-j10 j10-j00" priority="true" width="4.0"/>
     <crossing node="j10" edges="j10-j11 j11-j10" priority="true" width="4.0"/>

@@ -106,7 +106,7 @@
     <vehicle id="ego" type="ego_type" depart="1" departLane="2" departPos="5" departSpeed="8">
         <route edges="j00-j10 j10-j11 j11-j21 j21-j22"/>
     </vehicle>
-    <!-- crosses j00-j10 at j10 (crossing :j10_c2), south to north -->
+    <!-- crosses j00-j10 at j10 , south to north -->
     <person id="walker0" type="walker" depart="2" departPos="80">
         <walk from="j00-j10" to="j10-j00" arrivalPos="10"/>
     </person>

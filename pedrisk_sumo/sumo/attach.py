@@ -110,7 +110,9 @@ def attach_controller(
     cfg = own if config is None and isinstance(own, ControllerConfig) else controller_config(config)
     if isinstance(controller, str):
         ctrl, name = make_controller(controller, cfg), controller
-    elif callable(getattr(controller, "act", None)) and callable(getattr(controller, "reset", None)):
+    elif callable(getattr(controller, "act", None)) and callable(
+        getattr(controller, "reset", None)
+    ):
         ctrl, name = controller, type(controller).__name__
     else:
         raise TypeError(
@@ -118,16 +120,12 @@ def attach_controller(
         )
     running = conn.vehicle.getIDList()
     if ego_id not in running:
-        pending = ego_id in conn.simulation.getPendingVehicles()
-        raise AttachError(
-            f"vehicle {ego_id!r} is not in the simulation"
-            + (
-                " (it has not departed yet; attach once it has)"
-                if pending
-                else f" ({len(running)} vehicles running"
-                + (f", e.g. {', '.join(sorted(running)[:5])})" if running else ")")
-            )
-        )
+        if ego_id in conn.simulation.getPendingVehicles():
+            hint = "it is waiting to be inserted; attach once it has departed"
+        else:
+            listed = ", ".join(sorted(running)[:5]) + (", ..." if len(running) > 5 else "")
+            hint = f"running: {listed}" if running else "no vehicle is running"
+        raise AttachError(f"vehicle {ego_id!r} is not in the simulation ({hint})")
     return AttachedController(conn, ego_id, ctrl, name, cfg)
 
 
