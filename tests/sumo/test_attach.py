@@ -177,6 +177,7 @@ def test_the_path_follows_the_turns_and_the_arrival_ends_the_listener(conn):
     lanes = [r[0] for r in rows]
     right_turn = next(lane for lane in lanes if lane.startswith(":j11_"))
     assert "j21-j22_2" in lanes and any(lane.startswith(":j10_") for lane in lanes)
+
     # s grows by what the ego drove, through every junction; the front stays on the path.
     # SUMO advances v dt in lane length, which on a lane shape offset from a curved
     # road's centre line differs from the shape's own length (3 % on the curve).

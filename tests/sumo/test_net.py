@@ -10,6 +10,7 @@ from pedrisk_sumo.scenario.street import StreetGeometry
 from pedrisk_sumo.sumo.net import (
     NetFileError,
     check_net_file,
+    grid_net,
     netconvert,
     street_net,
     street_sources,
@@ -105,3 +106,27 @@ def test_check_net_file(tmp_path):
     with pytest.raises(NetFileError, match="cannot read"):
         check_net_file(tmp_path / "missing.net.xml")
     assert check_net_file(street_net(StreetGeometry())).is_file()
+
+
+def test_the_grid_is_what_its_sources_say():
+    net = sumolib.net.readNet(str(grid_net()), withInternal=True, withPedestrianConnections=True)
+    roads = [e for e in net.getEdges() if e.getFunction() == ""]
+    assert len(roads) == 24  # 12 two-way roads of a 3 x 3 grid
+    for edge in roads:
+        sidewalk, parking, travel = edge.getLanes()
+        assert [round(ln.getWidth(), 6) for ln in (sidewalk, parking, travel)] == [2.0, 2.5, 3.2]
+        assert sidewalk.allows("pedestrian") and not sidewalk.allows("passenger")
+        assert parking.allows("custom1") and not parking.allows("passenger")
+        assert travel.allows("passenger") and edge.getSpeed() == pytest.approx(13.89)
+    # the curve: the road's centre line bulges 15 m east (half a sine); the northbound
+    # travel lane runs half its width east of it
+    curve = net.getEdge("j10-j11").getLane(2).getShape()
+    x_road = net.getNode("j10").getCoord()[0]
+    assert max(x for x, _ in curve) - x_road == pytest.approx(15.0 + 3.2 / 2, abs=0.01)
+    crossings = [e for e in net.getEdges(withInternal=True) if e.getFunction() == "crossing"]
+    over = {c.getFromNode().getID(): set() for c in crossings}
+    for c in crossings:
+        over[c.getFromNode().getID()].update(e.getID() for e in c.getCrossingEdges())
+    for junction, road in [("j10", "j00-j10"), ("j10", "j10-j11"), ("j11", "j11-j21")]:
+        assert road in over[junction]
+    assert grid_net() == grid_net()  # cached
