@@ -140,7 +140,6 @@ class RouteReader:
         self._route: tuple[str, ...] = ()
         self._road: RoadView | None = None
         self._crosswalks: tuple[CrosswalkView, ...] = ()
-        self.rebuilds = 0  #: how often the window was rebuilt (for tests and logs)
 
     @property
     def window_lanes(self) -> tuple[str, ...]:
@@ -148,10 +147,10 @@ class RouteReader:
         return tuple(lane.id for lane in self._window)
 
     # -- the path window ----------------------------------------------------
-    def _rebuild(self, lane: str, x: float, y: float) -> None:
+    def _rebuild(self, lane: str, route: tuple[str, ...], x: float, y: float) -> None:
+        """A new path window from ``lane`` (the ego's, its front at x, y) along ``route``."""
         conn = self._conn
         known = [w.id for w in self._window]
-        route = self._route
         index = conn.vehicle.getRouteIndex(self._ego)
         ahead = lanes_ahead(
             conn, lane, route[index + 1 :], conn.lane.getLength(lane) + self._lookahead
@@ -178,10 +177,9 @@ class RouteReader:
             _WindowLane(lid, bounds[k], bounds[k + 1], conn.lane.getMaxSpeed(lid))
             for k, lid in enumerate(ids)
         ]
-        self._lane = lane
+        self._lane, self._route = lane, route
         self._road = self._road_view(lane, ids, path)
         self._crosswalks = self._crosswalks_on(ids, path, 0.5 * self._road.lane_width)
-        self.rebuilds += 1
 
     def _join(self, lanes: Sequence[str]) -> tuple[tuple[tuple[float, float], ...], list[int]]:
         """The lanes' shapes as one polyline, and the index of each lane's first point."""
@@ -250,9 +248,10 @@ class RouteReader:
         lane = conn.vehicle.getLaneID(ego)
         route = tuple(conn.vehicle.getRoute(ego))
         if lane and (lane != self._lane or route != self._route or self._road is None):
-            self._route = route
-            self._rebuild(lane, x, y)
+            self._rebuild(lane, route, x, y)
         road = self._road
+        if road is None:
+            raise RuntimeError(f"vehicle {ego!r} is on no lane (teleporting?)")
         s = road.path.project(x, y)[0]
         speed = conn.vehicle.getSpeed(ego)
         ego_view = EgoView(
