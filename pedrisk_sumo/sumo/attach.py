@@ -90,14 +90,17 @@ def attach_controller(
     :func:`~pedrisk_sumo.controllers.controller_names`) or any object with
     ``reset()`` and ``act(snapshot) -> Decision``. ``config`` (None, a
     :class:`~pedrisk_sumo.controllers.ControllerConfig`, a dict in the TOML
-    layout or a TOML path; strict) configures a named controller and sets the
-    sensor range the world is read in; with a controller object it may only
-    set that range.
+    layout or a TOML path; strict) configures a named controller; its sensor
+    range is the radius the world is read in. With a controller object,
+    ``config`` sets only that radius (default: the object's own ``config`` if
+    it is a ControllerConfig, as the project's controllers have, else the
+    defaults).
 
     Sets the ego's speed mode to 32 (SUMO's checks off: the commanded
     acceleration is realised) and its lane-change mode to
     :data:`LANE_CHANGE_MODE_STRATEGIC`; :meth:`AttachedController.detach`
-    restores both. Decides once at once, so the very next step is controlled.
+    restores both. Makes its first decision at once, so the very next step is
+    controlled.
     Returns the handle.
     """
     missing = [name for name in _NEEDED if not hasattr(conn, name)]
