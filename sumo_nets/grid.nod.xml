@@ -2,8 +2,8 @@
 <!-- The second net: a 3 x 3 grid of priority junctions, 100 m apart (chosen
      here: a city block), unlike the street in every way that matters to the
      adapter: two-way roads, turns at junctions, one curved road (j10-j11) and
-     pedestrian crossings guessed by netconvert at every junction (see
-     pedrisk_sumo.sumo.net.GRID_NETCONVERT_OPTIONS). Used by
+     pedestrian crossings at the junctions (zebras from grid.con.xml, the rest
+     guessed by netconvert: pedrisk_sumo.sumo.net.GRID_NETCONVERT_OPTIONS). Used by
      scripts/attach_example.py and tests/sumo/test_attach.py. -->
 <nodes>
     <node id="j00" x="0.0" y="0.0" type="priority"/>
