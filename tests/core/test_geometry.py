@@ -122,3 +122,17 @@ def test_project_static_remembers_and_equals_project():
     assert path.project_static(12.0, 3.0) == path.project(12.0, 3.0)
     assert path.project_static(12.0, 3.0) == path.project(12.0, 3.0)
     assert len(path._memo) == 1
+
+
+def test_a_path_starting_further_along_keeps_the_shared_arc_lengths():
+    import numpy as np
+
+    whole = PathFrame(((0.0, 0.0), (10.0, 0.0), (10.0, 10.0), (20.0, 10.0)))
+    window = PathFrame(((10.0, 0.0), (10.0, 10.0), (20.0, 10.0)), s_start=10.0)
+    assert (window.length, window.s_end) == pytest.approx((20.0, 30.0))
+    for x, y in [(11.0, 4.0), (9.0, 7.5), (15.0, 9.0), (25.0, 11.0)]:
+        assert window.project(x, y) == pytest.approx(whole.project(x, y))
+    s = np.linspace(10.0, 32.0, 23)
+    assert window.points_at(s, -0.7) == pytest.approx(whole.points_at(s, -0.7))
+    assert window.heading(12.0) == pytest.approx(whole.heading(12.0))
+    assert window.point(10.0) == pytest.approx((10.0, 0.0))
