@@ -32,3 +32,13 @@ def test_bench_bad_input_exits_2():
         [sys.executable, str(SCRIPT), "--controllers", "zz"], capture_output=True, text=True
     )
     assert out.returncode == 2 and "unknown controller 'zz'" in out.stderr
+
+
+def test_bench_memory_mode_samples_the_resident_memory():
+    out = subprocess.run(
+        [sys.executable, str(SCRIPT), "--scenario", "sc1", "--episodes", "2", "--controllers", "b1", "--memory", "--json"],
+        capture_output=True, text=True,
+    )  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    doc = json.loads(out.stdout.strip().splitlines()[-1])
+    assert set(doc["rss_mb"]) == {"1", "2"} and all(v > 0 for v in doc["rss_mb"].values())

@@ -65,6 +65,37 @@ def _reset_cost(session, spec, seeds: Sequence[int]) -> float:
     return (time.perf_counter() - start) / len(seeds)
 
 
+def _rss_mb() -> float:
+    """Resident memory of this process now [MB] (Linux /proc; peak RSS elsewhere)."""
+    try:
+        with open("/proc/self/statm") as f:
+            return int(f.read().split()[1]) * resource.getpagesize() / 2**20
+    except OSError:
+        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def _memory(session, spec, name: str, seeds: Sequence[int], as_json: bool) -> int:
+    """Resident memory along a long run of one controller: is it flat?"""
+    world = SumoStreetWorld(session, spec)
+    every = max(len(seeds) // 10, 1)
+    samples: dict[int, float] = {}
+    print(f"{'episode':>8} {'rss MB':>8}")
+    for i, seed in enumerate(seeds, start=1):
+        drive(world, generate(spec, seed), spec, make_controller(name), name)
+        if i % every == 0 or i == 1 or i == len(seeds):
+            samples[i] = _rss_mb()
+            print(f"{i:>8} {samples[i]:8.1f}")
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    print(f"peak RSS {peak:.0f} MB")
+    if as_json:
+        print(
+            json.dumps(
+                {"scenario": spec.name, "controller": name, "rss_mb": samples, "peak_rss_mb": peak}
+            )
+        )
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     p = _Parser(prog="bench.py", description=__doc__.splitlines()[0])
     p.add_argument("--scenario", default="sc3")
@@ -73,6 +104,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", action="store_true", help="print one JSON object on the last line")
     p.add_argument("--profile", action="store_true", help="profile the first controller (cProfile)")
+    p.add_argument(
+        "--memory",
+        action="store_true",
+        help="memory mode: run --episodes episodes of the first controller in one process "
+        "and print the resident memory every tenth of the run",
+    )
     args = p.parse_args(argv)
     try:
         if args.episodes < 1 or args.seed < 0:
@@ -88,6 +125,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     with SumoSession() as session:
         for name in ("cruise", *names):  # warm-up: net build, lazy imports (python-control)
             run_episode(spec, name, seeds[0], session=session)
+        if args.memory:
+            return _memory(session, spec, names[0], seeds, args.json)
         if args.profile:
             profiler = cProfile.Profile()
             profiler.enable()
