@@ -95,7 +95,7 @@ def features(
         z[:, 1] = np.minimum(np.sum(gap <= p.parked_window_m, axis=1) / p.parked_full, 1.0)
         z[:, 4] = np.minimum(np.min(np.maximum(gap - half, 0.0), axis=1) / r_visible, 1.0)
     if seen.pedestrians:
-        sl = np.array([path.project(q.x, q.y) for q in seen.pedestrians])
+        sl = np.column_stack(path.project_many([(q.x, q.y) for q in seen.pedestrians]))
         ds = np.abs(s_points[:, None] - sl[None, :, 0])
         z[:, 2] = np.minimum(np.sum(ds <= p.pedestrian_window_m, axis=1) / p.pedestrian_full, 1.0)
         dist = np.hypot(ds, sl[None, :, 1])

@@ -7,6 +7,7 @@ degrees, which the adapters convert).
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass
 from functools import cached_property
@@ -203,8 +204,14 @@ class PathFrame:
         lat = np.broadcast_to(np.asarray(l, dtype=float), s.shape)
         return np.column_stack([base[:, 0] - u[:, 1] * lat, base[:, 1] + u[:, 0] * lat])
 
+    @cached_property
+    def _headings(self) -> tuple[list[float], list[float]]:
+        """Segment start arc lengths and headings, as Python lists (for bisect)."""
+        _, unit, _, s0 = self._arrays
+        return s0[:-1].tolist(), [math.atan2(uy, ux) for ux, uy in unit.tolist()]
+
     def heading(self, s: float) -> float:
         """Direction of travel at arc length s [rad]."""
-        _, unit, seg_len, s0 = self._arrays
-        i = int(np.clip(np.searchsorted(s0, s, side="right") - 1, 0, len(seg_len) - 1))
-        return math.atan2(unit[i, 1], unit[i, 0])
+        starts, headings = self._headings
+        i = min(max(bisect.bisect_right(starts, s) - 1, 0), len(starts) - 1)
+        return headings[i]

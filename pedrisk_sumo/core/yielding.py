@@ -67,8 +67,10 @@ def yield_target(
     v_eff = max(ego.speed, p.v_predict_min_mps)
     length = ego.footprint.length
     best = None
-    for q in pedestrians:
-        s, lat = path.project(q.x, q.y)
+    if not pedestrians:
+        return None
+    s_all, lat_all = path.project_many([(q.x, q.y) for q in pedestrians])
+    for q, s, lat in zip(pedestrians, s_all.tolist(), lat_all.tolist(), strict=True):
         ahead = s - q.radius - ego.s
         if ahead < -2.0 * q.radius or ahead > horizon_m:  # its far side is behind the front bumper
             continue

@@ -100,7 +100,7 @@ def test_project_scalar_and_vectorised_match_the_reference(n_points):
     for (x, y), s_v, l_v in zip(queries, s_many, l_many, strict=True):
         candidates = _project_reference(xy.tolist(), x, y)
         assert _one_of(path.project(x, y), candidates)
-        assert _one_of((s_v, l_v), candidates)
+        assert path.project(x, y) == (s_v, l_v)  # bit for bit: decisions must not change
 
 
 def test_vectorised_distances_match_distance_to():
@@ -136,3 +136,10 @@ def test_a_path_starting_further_along_keeps_the_shared_arc_lengths():
     assert window.points_at(s, -0.7) == pytest.approx(whole.points_at(s, -0.7))
     assert window.heading(12.0) == pytest.approx(whole.heading(12.0))
     assert window.point(10.0) == pytest.approx((10.0, 0.0))
+
+
+def test_heading_is_the_segment_direction_and_extends_past_the_ends():
+    path = PathFrame(((0.0, 0.0), (10.0, 0.0), (10.0, 10.0), (0.0, 20.0)))
+    assert path.heading(-5.0) == path.heading(5.0) == 0.0
+    assert path.heading(10.0) == path.heading(15.0) == pytest.approx(math.pi / 2)
+    assert path.heading(100.0) == pytest.approx(math.atan2(10.0, -10.0))
