@@ -2,7 +2,8 @@
 
 Runs, in one process and one run (so the figures are comparable), the same
 seeds with ``cruise`` (the bare SUMO loop: adapter, pedestrians, SUMO, no
-perception) and with each controller. ``ratio`` is a controller's full step
+perception; it drives every episode to the end, through the pedestrians it
+hits) and with each controller. ``ratio`` is a controller's full step
 cost over the bare step cost. ``--profile`` prints where the time goes.
 Benchmarks are not tests: nothing asserts a time.
 """
@@ -21,7 +22,7 @@ from collections.abc import Sequence
 
 from pedrisk_sumo.config import ConfigError, UnknownNameError
 from pedrisk_sumo.controllers import make_controller
-from pedrisk_sumo.episode import run_episode
+from pedrisk_sumo.episode import drive, run_episode
 from pedrisk_sumo.scenario.generator import generate
 from pedrisk_sumo.scenario.spec import load_scenario
 from pedrisk_sumo.seeding import episode_seed
@@ -35,12 +36,23 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
-def _measure(session, spec, name: str, seeds: Sequence[int]) -> tuple[float, int, int]:
+def _measure(
+    session, spec, name: str, seeds: Sequence[int], *, end_on_collision: bool = True
+) -> tuple[float, int, int]:
     """(seconds, steps, episodes) of running every seed with controller ``name``."""
+    world = SumoStreetWorld(session, spec)
     steps = 0
     start = time.perf_counter()
     for seed in seeds:
-        steps += len(run_episode(spec, name, seed, session=session, controller_name=name).steps)
+        result = drive(
+            world,
+            generate(spec, seed),
+            spec,
+            make_controller(name),
+            name,
+            end_on_collision=end_on_collision,
+        )
+        steps += len(result.steps)
     return time.perf_counter() - start, steps, len(seeds)
 
 
@@ -53,6 +65,37 @@ def _reset_cost(session, spec, seeds: Sequence[int]) -> float:
     return (time.perf_counter() - start) / len(seeds)
 
 
+def _rss_mb() -> float:
+    """Resident memory of this process now [MB] (Linux /proc; peak RSS elsewhere)."""
+    try:
+        with open("/proc/self/statm") as f:
+            return int(f.read().split()[1]) * resource.getpagesize() / 2**20
+    except OSError:
+        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def _memory(session, spec, name: str, seeds: Sequence[int], as_json: bool) -> int:
+    """Resident memory along a long run of one controller: is it flat?"""
+    world = SumoStreetWorld(session, spec)
+    every = max(len(seeds) // 10, 1)
+    samples: dict[int, float] = {}
+    print(f"{'episode':>8} {'rss MB':>8}")
+    for i, seed in enumerate(seeds, start=1):
+        drive(world, generate(spec, seed), spec, make_controller(name), name)
+        if i % every == 0 or i == 1 or i == len(seeds):
+            samples[i] = _rss_mb()
+            print(f"{i:>8} {samples[i]:8.1f}")
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    print(f"peak RSS {peak:.0f} MB")
+    if as_json:
+        print(
+            json.dumps(
+                {"scenario": spec.name, "controller": name, "rss_mb": samples, "peak_rss_mb": peak}
+            )
+        )
+    return 0
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     p = _Parser(prog="bench.py", description=__doc__.splitlines()[0])
     p.add_argument("--scenario", default="sc3")
@@ -61,6 +104,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", action="store_true", help="print one JSON object on the last line")
     p.add_argument("--profile", action="store_true", help="profile the first controller (cProfile)")
+    p.add_argument(
+        "--memory",
+        action="store_true",
+        help="memory mode: run --episodes episodes of the first controller in one process "
+        "and print the resident memory every tenth of the run",
+    )
     args = p.parse_args(argv)
     try:
         if args.episodes < 1 or args.seed < 0:
@@ -74,7 +123,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     seeds = [episode_seed(args.seed, i) for i in range(args.episodes)]
     with SumoSession() as session:
-        run_episode(spec, "cruise", seeds[0], session=session)  # warm-up: net build, imports
+        for name in ("cruise", *names):  # warm-up: net build, lazy imports (python-control)
+            run_episode(spec, name, seeds[0], session=session)
+        if args.memory:
+            return _memory(session, spec, names[0], seeds, args.json)
         if args.profile:
             profiler = cProfile.Profile()
             profiler.enable()
@@ -85,7 +137,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             print(out.getvalue())
             return 0
         reset_s = _reset_cost(session, spec, seeds)
-        bare_s, bare_steps, _ = _measure(session, spec, "cruise", seeds)
+        # The bare loop drives whole episodes: cruise yields to nobody, so it
+        # drives on through the pedestrians it hits (SUMO ignores them).
+        bare_s, bare_steps, _ = _measure(session, spec, "cruise", seeds, end_on_collision=False)
         results = {name: _measure(session, spec, name, seeds) for name in names}
     loop = len(seeds) * reset_s  # step costs exclude the episodes' set-up
     bare_ms = 1e3 * max(bare_s - loop, 0.0) / max(bare_steps, 1)

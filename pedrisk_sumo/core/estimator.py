@@ -89,13 +89,13 @@ def features(
     path = road.path
     parked = [v for v in seen.vehicles if v.parked]
     if parked:
-        centres = np.array([path.project(v.footprint.x, v.footprint.y)[0] for v in parked])
+        centres = np.array([path.project_static(v.footprint.x, v.footprint.y)[0] for v in parked])
         half = np.array([0.5 * v.footprint.length for v in parked])
         gap = np.abs(s_points[:, None] - centres[None, :])
         z[:, 1] = np.minimum(np.sum(gap <= p.parked_window_m, axis=1) / p.parked_full, 1.0)
         z[:, 4] = np.minimum(np.min(np.maximum(gap - half, 0.0), axis=1) / r_visible, 1.0)
     if seen.pedestrians:
-        sl = np.array([path.project(q.x, q.y) for q in seen.pedestrians])
+        sl = np.column_stack(path.project_many([(q.x, q.y) for q in seen.pedestrians]))
         ds = np.abs(s_points[:, None] - sl[None, :, 0])
         z[:, 2] = np.minimum(np.sum(ds <= p.pedestrian_window_m, axis=1) / p.pedestrian_full, 1.0)
         dist = np.hypot(ds, sl[None, :, 1])
@@ -119,3 +119,14 @@ def occluded_near(s_points: np.ndarray, seen: Perception, window: float) -> np.n
     if len(hidden_s) == 0:
         return np.zeros(len(s_points), dtype=bool)
     return np.min(np.abs(s_points[:, None] - hidden_s[None, :]), axis=1) <= window
+
+
+def path_risk(
+    s_points: np.ndarray, seen: Perception, road: RoadView, r_visible: float, p: EstimatorParams
+) -> tuple[np.ndarray, np.ndarray]:
+    """Features z (eq. 2) and the emergence risk at path arc lengths
+    ``s_points``: eq. 1 where some kerb within ``p.occlusion_window_m`` is
+    hidden, 0 elsewhere (Algorithm 1's risk per look-ahead point)."""
+    z = features(s_points, seen, road, r_visible, p)
+    risk = emergence_probability(z, p.weights)
+    return z, np.where(occluded_near(s_points, seen, p.occlusion_window_m), risk, 0.0)
