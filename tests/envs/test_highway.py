@@ -45,9 +45,8 @@ def test_same_seed_same_observations():
 
 
 def test_the_proposed_controller_drives_the_env_exactly_as_run_highway_episode():
-    from pedrisk_sumo.highway.world import run_highway_episode
-
     from pedrisk_sumo.controllers import make_controller
+    from pedrisk_sumo.highway.world import run_highway_episode
 
     env = gymnasium.make(ENV_ID, scenario="sc2")
     try:
