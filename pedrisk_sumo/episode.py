@@ -96,7 +96,10 @@ class Episode:
         self._snapshot = first
         self._t0 = first.time
         self._crowd = PedestrianCrowd(
-            layout.pedestrians, spec.street, spec.pedestrians.trigger_min_ego_speed_mps
+            layout.pedestrians,
+            spec.street,
+            spec.pedestrians.trigger_min_ego_speed_mps,
+            spec.pedestrians.radius_m,
         )
         world.move_pedestrians(self._crowd.positions())
         self._steps: list[StepRecord] = []

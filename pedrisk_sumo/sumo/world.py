@@ -128,6 +128,7 @@ class SumoStreetWorld:
         self._last_ped_xy: dict[str, tuple[float, float]] = {}
         self._vehicle_dims: dict[str, tuple[float, float]] = {}
         self._vehicle_views: dict[str, tuple[dict, VehicleView]] = {}
+        self._placed: dict[str, tuple[float, float]] = {}
 
     @property
     def conn(self) -> Any:
@@ -161,6 +162,7 @@ class SumoStreetWorld:
         """Load SUMO and lay out the episode; returns the first snapshot."""
         conn = self._conn = self._session.load(self.sumo_command(layout.seed))
         self._last_ped_xy, self._vehicle_dims, self._vehicle_views = {}, {}, {}
+        self._placed: dict[str, tuple[float, float]] = {}  #: where each person was last put
         spec = self._spec
         self._define_types(conn)
         first = f"{ROUTE_EDGES[0]}_{TRAVEL_LANE}"
@@ -187,6 +189,11 @@ class SumoStreetWorld:
             edge, pos, _ = conn.simulation.convertRoad(x, y, False, "pedestrian")
             conn.person.add(plan.id, edge, pos, typeID=PED_TYPE)
             conn.person.appendWaitingStage(plan.id, 1.0e6)
+            # SUMO puts an added person on its pedestrian lane, metres from the
+            # plan; moved now, the first snapshot shows it where it is planned
+            # (else the first step reads a jump of 3-6 m as a walking speed).
+            conn.person.moveToXY(plan.id, "", x, y, keepRoute=2)
+            self._placed[plan.id] = (x, y)
         conn.simulationStep()
         conn.vehicle.setSpeedMode(EGO_ID, SPEED_MODE_RAW)
         conn.vehicle.setLaneChangeMode(EGO_ID, 0)
@@ -254,7 +261,9 @@ class SumoStreetWorld:
             path=path,
             lane_width=widths[TRAVEL_LANE],
             kerb_offsets=(right, left),
-            speed_limit=conn.lane.getMaxSpeed(f"{ROUTE_EDGES[0]}_{TRAVEL_LANE}"),
+            # The scenario's limit, not the lane's: netconvert writes lane
+            # speeds with two decimals (30 km/h becomes 8.33 m/s).
+            speed_limit=self._spec.street.speed_limit_mps,
             end_s=path.length,
         )
 
@@ -338,20 +347,22 @@ class SumoStreetWorld:
         )
 
     def move_pedestrians(self, positions: Sequence[PedestrianPosition]) -> None:
-        """Place every pedestrian (moveToXY, keepRoute=2), every step.
+        """Place the given pedestrians (moveToXY, keepRoute=2), and every other
+        one where it was last placed.
 
         Every person is moved every step, standing ones included: SUMO turns a
         moved person's stage into a short walk that ends (and removes the
-        person) unless it is moved again.
+        person, and SUMO 1.28 may crash) unless it is moved again.
         """
-        if not positions:
-            return
-        xy = self._road.path.points_at(
-            np.array([p.s for p in positions]), np.array([p.l for p in positions])
-        )
+        if positions:
+            xy = self._road.path.points_at(
+                np.array([p.s for p in positions]), np.array([p.l for p in positions])
+            )
+            for p, (x, y) in zip(positions, xy.tolist(), strict=True):
+                self._placed[p.id] = (x, y)
         move = self._conn.person.moveToXY
-        for p, (x, y) in zip(positions, xy.tolist(), strict=True):
-            move(p.id, "", x, y, keepRoute=2)
+        for pid, (x, y) in self._placed.items():
+            move(pid, "", x, y, keepRoute=2)
 
     def step(self) -> Snapshot | None:
         """Advance SUMO one step; None once the ego has left the street (arrived)."""

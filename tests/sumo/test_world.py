@@ -115,3 +115,18 @@ def test_proposed_controller_gives_the_same_record_on_libsumo_and_traci():
     in_process = run_episode("sc2", "proposed", 21)
     assert over_socket == in_process
     assert {s.state for s in in_process.steps} >= {"yielding"}
+
+
+def test_the_first_snapshot_shows_every_pedestrian_where_it_is_planned(libsumo_session):
+    """SUMO inserts a person on its pedestrian lane; the adapter moves it to the
+    plan before the first snapshot, so no jump is read as a walking speed."""
+    spec = load_scenario("sc2")
+    world = SumoStreetWorld(libsumo_session, spec)
+    for seed in range(5):
+        layout = generate(spec, seed)
+        snap = world.reset(layout)
+        planned = {p.id: snap.road.path.point(p.s, p.l) for p in layout.pedestrians}
+        assert {q.id for q in snap.pedestrians} == set(planned)
+        for q in snap.pedestrians:
+            assert (q.x, q.y) == pytest.approx(planned[q.id], abs=1e-6)
+        assert snap.road.speed_limit == spec.street.speed_limit_mps  # not netconvert's 8.33
