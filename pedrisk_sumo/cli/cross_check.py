@@ -5,8 +5,7 @@ gets the seed run_sumo.py and run_highway.py give it) on both backends and
 writes ``pairs.csv`` (one row per seed and comparison) and ``summary.json`` to
 ``--out`` (default ``results/cross_check/<scenario>/``), and prints the
 agreement rates (outcome, collision, FSM state sequence, per-step state) and
-the seeds whose outcomes differ. ``--explain`` adds the comparisons with each
-known difference removed (see :mod:`pedrisk_sumo.highway.cross_check`).
+the seeds whose outcomes differ (see :mod:`pedrisk_sumo.highway.cross_check`).
 
 Exit status: 0, or 2 on bad input (one line).
 """
@@ -49,7 +48,6 @@ def build_parser():
     p.add_argument(
         "--out", type=Path, help="output folder (default results/cross_check/<scenario>/)"
     )
-    p.add_argument("--explain", action="store_true", help="also remove each known difference")
     return p
 
 
@@ -59,7 +57,6 @@ class SeedJob:
     controller: str
     episode: int
     seed: int
-    explain: bool
 
 
 class _Worker:
@@ -75,9 +72,7 @@ def run_seed(job: SeedJob) -> tuple[int, dict]:
 
     if _Worker.session is None:
         _Worker.session = SumoSession("libsumo")
-    pairs = cross_check_seed(
-        job.spec, job.controller, job.seed, _Worker.session, explain=job.explain
-    )
+    pairs = cross_check_seed(job.spec, job.controller, job.seed, _Worker.session)
     return job.episode, pairs
 
 
@@ -100,7 +95,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     out = args.out or Path("results") / "cross_check" / spec.name
     out.mkdir(parents=True, exist_ok=True)
     jobs = [
-        SeedJob(spec, args.controller, i, episode_seed(args.seed, i), args.explain)
+        SeedJob(spec, args.controller, i, episode_seed(args.seed, i))
         for i in range(args.episodes)
     ]
     executor = make_executor(args.workers, None)

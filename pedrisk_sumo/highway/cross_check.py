@@ -11,27 +11,18 @@ model; :func:`compare` then says whether they agree on
   longer episode, at which both are in the same state (steps past the end of
   the shorter episode count as disagreement).
 
-Known sources of difference, all on the SUMO side; :func:`run_sumo` and
-:func:`run_highway` switch the first two off to measure their share
-(:data:`COMPARISONS`; ``docs/highway.md`` has the numbers):
-
-- the SUMO adapter's first snapshot shows the pedestrians where SUMO
-  inserted them (onto a pedestrian lane), not at the plan's position; the
-  first moveToXY takes effect with the first step, so step 1 also reports a
-  spurious pedestrian velocity (metres per step). highway-env places them
-  exactly from the start. ``fix_sumo_first_snapshot=True`` reports SUMO's
-  first snapshot with the plan's positions (what SUMO holds one step later).
-- SUMO's net stores the lane speed with two decimals (8.33 m/s for 30 km/h);
-  highway-env takes the scenario's 8.333... m/s. ``sumo_speed_limit=True``
-  gives highway-env SUMO's rounded value.
-- SUMO's moveToXY sometimes shows a sidewalk walker near the crosswalk's
-  walking areas off the position it was given, for a step;
-  :class:`PlacementAudit` measures it (``*_misplacement_m``).
+The one known source of difference is on the SUMO side: SUMO's moveToXY
+sometimes shows a sidewalk walker near the crosswalk's walking areas off the
+position it was given, for a step (a phantom walking speed);
+:class:`PlacementAudit` measures it (``*_misplacement_m``). Two others that
+this check found were fixed in the SUMO adapter (the first snapshot showed
+the pedestrians where SUMO inserted them, and the speed limit was
+netconvert's two-decimal 8.33 m/s); ``docs/highway.md`` has the numbers
+before and after.
 """
 
 from __future__ import annotations
 
-import dataclasses
 import itertools
 import math
 from collections.abc import Sequence
@@ -39,16 +30,13 @@ from dataclasses import dataclass
 
 from pedrisk_sumo.controllers import make_controller
 from pedrisk_sumo.core.record import EpisodeResult
-from pedrisk_sumo.core.snapshot import PedestrianView, Snapshot
+from pedrisk_sumo.core.snapshot import Snapshot
 from pedrisk_sumo.episode import drive
 from pedrisk_sumo.highway.env import PedRiskStreetEnv
 from pedrisk_sumo.highway.street import network_xy
 from pedrisk_sumo.highway.world import HighwayStreetWorld, make_env
 from pedrisk_sumo.scenario.generator import EpisodeLayout, generate
 from pedrisk_sumo.scenario.spec import ScenarioSpec
-
-#: SUMO's net files store speeds with this many decimals (netconvert's output precision).
-SUMO_SPEED_DECIMALS = 2
 
 
 def compress(states: Sequence[str]) -> tuple[str, ...]:
@@ -225,74 +213,17 @@ class PlacementAudit:
         return snap
 
 
-class PlacedAtResetSumoWorld:
-    """The SUMO adapter with its first snapshot's pedestrians at the plan's positions.
-
-    Wraps a :class:`~pedrisk_sumo.sumo.world.SumoStreetWorld` (it is not
-    modified): the first snapshot reports every pedestrian where the episode
-    loop places it before the first step (with zero velocity), and the
-    velocities of the first step are computed from there. Used only to
-    measure how much of the backends' difference that first snapshot makes.
-    """
-
-    def __init__(self, world) -> None:
-        self._world = world
-        self._plans: dict[str, tuple[float, float]] = {}
-        self._first_step = False
-
-    def reset(self, layout: EpisodeLayout) -> Snapshot:
-        snap = self._world.reset(layout)
-        street = layout.street
-        self._plans = {p.id: network_xy(street, p.s, p.l) for p in layout.pedestrians}
-        self._first_step = True
-        peds = tuple(
-            PedestrianView(p.id, *self._plans[p.id], 0.0, 0.0, p.radius) for p in snap.pedestrians
-        )
-        return dataclasses.replace(snap, pedestrians=peds)
-
-    def apply(self, acceleration: float) -> None:
-        self._world.apply(acceleration)
-
-    def move_pedestrians(self, positions) -> None:
-        self._world.move_pedestrians(positions)
-
-    def step(self) -> Snapshot | None:
-        snap = self._world.step()
-        if snap is None or not self._first_step:
-            return snap
-        self._first_step = False
-        dt = snap.step_length
-        peds = tuple(
-            dataclasses.replace(
-                p, vx=(p.x - self._plans[p.id][0]) / dt, vy=(p.y - self._plans[p.id][1]) / dt
-            )
-            for p in snap.pedestrians
-        )
-        return dataclasses.replace(snap, pedestrians=peds)
-
-
-def sumo_rounded_street(spec: ScenarioSpec) -> ScenarioSpec:
-    """The scenario with its speed limit as SUMO's net stores it."""
-    limit = round(spec.street.speed_limit_mps, SUMO_SPEED_DECIMALS)
-    return dataclasses.replace(spec, street=dataclasses.replace(spec.street, speed_limit_mps=limit))
-
-
 def run_sumo(
     spec: ScenarioSpec,
     controller: str,
     seed: int,
     session,
-    *,
-    fix_sumo_first_snapshot: bool = False,
 ) -> tuple[EpisodeResult, float]:
-    """One episode on SUMO through ``session`` (optionally with the first snapshot
-    fixed): the result and the largest pedestrian misplacement [m]."""
+    """One episode on SUMO through ``session``: the result and the largest
+    pedestrian misplacement [m]."""
     from pedrisk_sumo.sumo.world import SumoStreetWorld
 
-    world = SumoStreetWorld(session, spec)
-    if fix_sumo_first_snapshot:
-        world = PlacedAtResetSumoWorld(world)
-    audit = PlacementAudit(world)
+    audit = PlacementAudit(SumoStreetWorld(session, spec))
     result = drive(audit, generate(spec, seed), spec, make_controller(controller), controller)
     return result, audit.max_error_m
 
@@ -302,14 +233,10 @@ def run_highway(
     controller: str,
     seed: int,
     env: PedRiskStreetEnv | None = None,
-    *,
-    sumo_speed_limit: bool = False,
 ) -> tuple[EpisodeResult, float]:
-    """One episode on highway-env (optionally with SUMO's rounded speed limit): the
-    result and the largest pedestrian misplacement [m]; ``env`` (from
-    :func:`~pedrisk_sumo.highway.world.make_env`) is reused when it fits."""
-    if sumo_speed_limit:
-        spec = sumo_rounded_street(spec)
+    """One episode on highway-env: the result and the largest pedestrian
+    misplacement [m]; ``env`` (from :func:`~pedrisk_sumo.highway.world.make_env`)
+    is reused when it fits."""
     own = env is None or env.spec != spec
     if own:
         env = make_env(spec)
@@ -322,32 +249,10 @@ def run_highway(
             env.close()
 
 
-#: The comparisons :func:`cross_check_seed` makes: name -> (SUMO first snapshot
-#: fixed, highway-env with SUMO's rounded speed limit). "as_is" compares the
-#: two backends as they are; the others remove one known difference each.
-COMPARISONS = {
-    "as_is": (False, False),
-    "sumo_first_snapshot_fixed": (True, False),
-    "sumo_speed_limit": (False, True),
-    "both_removed": (True, True),
-}
-
-
 def cross_check_seed(
-    spec: ScenarioSpec, controller: str, seed: int, session, *, explain: bool = False
+    spec: ScenarioSpec, controller: str, seed: int, session
 ) -> dict[str, PairComparison]:
-    """Run one seed on both backends and compare; ``explain`` adds the comparisons
-    with the known differences removed (four episodes instead of two)."""
-    names = list(COMPARISONS) if explain else ["as_is"]
-    sumo: dict[bool, tuple[EpisodeResult, float]] = {}
-    highway: dict[bool, tuple[EpisodeResult, float]] = {}
-    out = {}
-    for name in names:
-        fixed, rounded = COMPARISONS[name]
-        if fixed not in sumo:
-            sumo[fixed] = run_sumo(spec, controller, seed, session, fix_sumo_first_snapshot=fixed)
-        if rounded not in highway:
-            highway[rounded] = run_highway(spec, controller, seed, sumo_speed_limit=rounded)
-        (a, a_err), (b, b_err) = sumo[fixed], highway[rounded]
-        out[name] = compare(a, b, a_err, b_err)
-    return out
+    """Run one seed on both backends and compare: ``{"as_is": comparison}``."""
+    sumo, sumo_err = run_sumo(spec, controller, seed, session)
+    highway, highway_err = run_highway(spec, controller, seed)
+    return {"as_is": compare(sumo, highway, sumo_err, highway_err)}

@@ -1,10 +1,9 @@
 """Cross-backend agreement: the same seeds on SUMO and highway-env.
 
 "Large majority" is taken as at least 80 % of the seeds (chosen here, before
-measuring). The FSM state sequences are compared with SUMO's known artefacts
-removed (its first snapshot's pedestrians, its two-decimal speed limit; see
-pedrisk_sumo/highway/cross_check.py and docs/highway.md): with them, the
-sequences of the two backends agree on fewer than half of the sc2 seeds.
+measuring). (Before two SUMO-adapter artefacts this check found were fixed,
+the FSM state sequences agreed on fewer than half of the sc2 seeds; see
+docs/highway.md.)
 """
 
 import pytest
@@ -44,16 +43,14 @@ def test_compare_counts_steps_past_the_shorter_episode_as_disagreement():
 
 def _check(spec, episodes, libsumo_session):
     pairs = [
-        cross_check_seed(spec, "proposed", episode_seed(0, i), libsumo_session, explain=True)
+        cross_check_seed(spec, "proposed", episode_seed(0, i), libsumo_session)
         for i in range(episodes)
     ]
     as_is = Agreement.of([p["as_is"] for p in pairs])
-    removed = Agreement.of([p["both_removed"] for p in pairs])
     assert as_is.outcome >= LARGE_MAJORITY and as_is.collision >= LARGE_MAJORITY
-    assert as_is.step >= LARGE_MAJORITY
-    assert removed.sequence >= LARGE_MAJORITY and removed.step >= LARGE_MAJORITY
+    assert as_is.sequence >= LARGE_MAJORITY and as_is.step >= LARGE_MAJORITY
     assert as_is.highway_misplaced == 0  # highway-env shows every pedestrian where it was put
-    return as_is, removed
+    return as_is
 
 
 def test_backends_agree_on_ten_sc1_seeds(libsumo_session):
@@ -62,9 +59,9 @@ def test_backends_agree_on_ten_sc1_seeds(libsumo_session):
 
 @pytest.mark.slow
 def test_backends_agree_on_a_hundred_sc2_seeds(libsumo_session):
-    as_is, removed = _check(load_scenario("sc2"), 100, libsumo_session)
+    as_is = _check(load_scenario("sc2"), 100, libsumo_session)
     # What is left differs only where SUMO showed a pedestrian off its placed position.
-    assert removed.sequence_differences_misplaced == round((1 - removed.sequence) * 100)
+    assert as_is.sequence_differences_misplaced == round((1 - as_is.sequence) * 100)
 
 
 def test_cross_check_cli_writes_pairs_and_summary(tmp_path, capsys):

@@ -91,7 +91,7 @@ def test_street_parked_cars_and_crosswalk_are_those_of_the_sumo_snapshot(libsumo
     assert (road_h.lane_width, road_h.kerb_offsets, road_h.end_s) == (
         road_s.lane_width, road_s.kerb_offsets, road_s.end_s,
     )  # fmt: skip
-    assert road_h.speed_limit == pytest.approx(road_s.speed_limit, abs=0.005)  # SUMO: 8.33
+    assert road_h.speed_limit == road_s.speed_limit  # the scenario's, on both
     ((cw_h,), (cw_s,)) = highway.crosswalks, sumo.crosswalks
     assert (cw_h.id, cw_h.s_start, cw_h.s_end) == (cw_s.id, cw_s.s_start, cw_s.s_end)
     assert flat(sorted(cw_h.polygon)) == pytest.approx(flat(sorted(cw_s.polygon)))
