@@ -213,20 +213,8 @@ class _Occluders:
         beyond = self.dist.max(axis=1) > r  # only rectangles reaching out of range
         if not beyond.any():
             return np.empty(0)
-        a = self.rel[beyond]
-        d = np.roll(a, -1, axis=1) - a
-        qa = np.einsum("mij,mij->mi", d, d)
-        qb = 2 * np.einsum("mij,mij->mi", a, d)
-        qc = np.einsum("mij,mij->mi", a, a) - r * r
-        disc = qb * qb - 4 * qa * qc
-        root = np.sqrt(np.maximum(disc, 0.0))
-        out = []
-        for sign in (-1.0, 1.0):
-            tq = (-qb + sign * root) / (2 * qa)
-            keep = (disc >= 0) & (tq >= 0.0) & (tq <= 1.0)
-            q = a[keep] + tq[keep][:, None] * d[keep]
-            out.append(self.angle_of(q[:, 0], q[:, 1]))
-        return np.concatenate(out)
+        q = _edge_circle_points(self.rel[beyond], np.zeros(2), np.array([r]))
+        return self.angle_of(q[:, 0], q[:, 1])
 
     def hidden(self, px: np.ndarray, py: np.ndarray) -> np.ndarray:
         """True where the segment from the sensor to a point crosses a rectangle."""
@@ -267,20 +255,26 @@ def _circle_edge_angles(
     if not near.any():
         return np.empty(0)
     n_i, m_i = np.nonzero(near)
-    a = occ.rel[m_i]  # (k, 4, 2): the candidate rectangles' corners
+    q = _edge_circle_points(occ.rel[m_i], np.stack([cx[n_i], cy[n_i]], axis=1), radius[n_i])
+    return occ.angle_of(q[:, 0], q[:, 1])
+
+
+def _edge_circle_points(corners: np.ndarray, centre: np.ndarray, radius: np.ndarray) -> np.ndarray:
+    """Where the edges of rectangles (corners (k, 4, 2)) cross circles (centres
+    (k, 2) or one (2,), radii (k,) or (1,)): an (n, 2) array of points."""
+    a = corners
     d = np.roll(a, -1, axis=1) - a
-    ac = a - np.stack([cx[n_i], cy[n_i]], axis=1)[:, None, :]
+    ac = a - np.reshape(centre, (-1, 1, 2))
     qa = np.sum(d * d, axis=-1)
     qb = 2 * np.sum(ac * d, axis=-1)
-    qc = np.sum(ac * ac, axis=-1) - radius[n_i, None] ** 2
+    qc = np.sum(ac * ac, axis=-1) - np.reshape(radius, (-1, 1)) ** 2
     disc = qb * qb - 4 * qa * qc
     root = np.sqrt(np.maximum(disc, 0.0))
     out = []
     for sign in (-1.0, 1.0):
         tq = (-qb + sign * root) / (2 * qa)
         keep = (disc >= 0) & (tq >= 0.0) & (tq <= 1.0)
-        q = a[keep] + tq[keep][:, None] * d[keep]
-        out.append(occ.angle_of(q[:, 0], q[:, 1]))
+        out.append(a[keep] + tq[keep][:, None] * d[keep])
     return np.concatenate(out)
 
 
