@@ -282,13 +282,6 @@ def _star_polygon(occ: _Occluders, p: SensorParams) -> Polygon:
     return visible_star(occ, p)[0]
 
 
-def hidden_points(x: float, y: float, corners: np.ndarray, px: np.ndarray, py: np.ndarray):
-    """True where the segment from the sensor (x, y) to a point crosses a rectangle."""
-    if len(corners) == 0 or len(px) == 0:
-        return np.zeros(len(px), dtype=bool)
-    return _Occluders(x, y, 0.0, corners).hidden(np.asarray(px), np.asarray(py))
-
-
 def visible_star(occ: _Occluders, p: SensorParams) -> tuple[Polygon, np.ndarray]:
     """The sensing sector minus what the occluders hide, cast ray by ray (fov <= 180 degrees).
 

@@ -234,6 +234,17 @@ class PedRiskStreetEnv(AbstractEnv):
         self._jerk = 0.0
         self._progress = 0.0
         self.annotation: Annotation | None = None
+        # Parked cars do not move: their views are made once per episode
+        # (sorted by id, as SUMO lists its vehicles and persons).
+        self._parked_views = tuple(
+            VehicleView(
+                car.id,
+                Footprint(*from_highway(*car.position), -car.heading, car.LENGTH, car.WIDTH),
+                0.0,
+                True,
+            )
+            for car in sorted(self.parked_cars, key=lambda c: c.id)
+        )
         self._snapshot = self._read_snapshot()
 
     def _street_network(self) -> RoadNetwork:
@@ -278,16 +289,7 @@ class PedRiskStreetEnv(AbstractEnv):
         footprint = Footprint.from_front(fx, fy, -ego.heading, ego.LENGTH, ego.WIDTH)
         s, _ = self._road_view.path.project(fx, fy)
         ego_view = EgoView(EGO_ID, footprint, s, float(ego.speed), ego.realised_acceleration)
-        # Sorted by id, as SUMO lists its vehicles and persons.
-        vehicles = tuple(
-            VehicleView(
-                car.id,
-                Footprint(*from_highway(*car.position), -car.heading, car.LENGTH, car.WIDTH),
-                0.0,
-                True,
-            )
-            for car in sorted(self.parked_cars, key=lambda c: c.id)
-        )
+        vehicles = self._parked_views
         pedestrians = []
         for pid in sorted(self.pedestrians):
             p = self.pedestrians[pid]

@@ -47,7 +47,6 @@ from pedrisk_sumo.core.snapshot import (
     VehicleView,
 )
 from pedrisk_sumo.core.zones import braking_distance
-from pedrisk_sumo.sumo.world import navigation_to_heading
 
 #: Lanes the ego has left are kept in the window while they end less than this
 #: far behind its front bumper [m]; chosen here: more than a car length plus a
@@ -67,6 +66,20 @@ class _WindowLane:
     s_start: float  #: [m]
     s_end: float  #: [m]
     max_speed: float  #: [m/s]
+
+
+def navigation_to_heading(angle_deg: float) -> float:
+    """SUMO's navigational angle (0 = north, clockwise) to radians ccw from +x."""
+    return math.radians(90.0 - angle_deg)
+
+
+def crossing_junction(conn: Any, edge: str) -> str | None:
+    """The junction of a pedestrian crossing edge (``:<junction>_c<N>``, its lane
+    for pedestrians only), or None if ``edge`` is not one."""
+    match = _CROSSING_EDGE.fullmatch(edge)
+    if match is None or tuple(conn.lane.getAllowed(f"{edge}_0")) != ("pedestrian",):
+        return None
+    return match.group(1)
 
 
 def edge_of(lane: str) -> str:
@@ -104,15 +117,32 @@ def crossings_by_junction(conn: Any) -> dict[str, list[tuple[str, LineString, Po
     """Every pedestrian crossing of the net, by junction: (edge ID, walking line, outline)."""
     found: dict[str, list[tuple[str, LineString, Polygon]]] = {}
     for edge in conn.edge.getIDList():
-        match = _CROSSING_EDGE.fullmatch(edge)
-        lane = f"{edge}_0"
-        if match is None or tuple(conn.lane.getAllowed(lane)) != ("pedestrian",):
+        junction = crossing_junction(conn, edge)
+        if junction is None:
             continue
+        lane = f"{edge}_0"
         shape = conn.lane.getShape(lane)
         line = LineString([shape[0], shape[-1]])
         outline = line.buffer(0.5 * conn.lane.getWidth(lane), cap_style="flat")
-        found.setdefault(match.group(1), []).append((edge, line, outline))
+        found.setdefault(junction, []).append((edge, line, outline))
     return found
+
+
+def join_shapes(
+    conn: Any, lanes: Sequence[str]
+) -> tuple[tuple[tuple[float, float], ...], list[int]]:
+    """The lanes' shapes as one polyline (a point shared by two lanes once), and
+    the index of each lane's first point in it."""
+    points: list[tuple[float, float]] = []
+    starts = []
+    for lane in lanes:
+        shape = [(float(x), float(y)) for x, y in conn.lane.getShape(lane)]
+        joined = bool(points) and math.dist(shape[0], points[-1]) <= _SAME_POINT_M
+        starts.append(len(points) - 1 if joined else len(points))
+        for point in shape:
+            if not points or math.dist(point, points[-1]) > _SAME_POINT_M:
+                points.append(point)
+    return tuple(points), starts
 
 
 class RouteReader:
@@ -160,11 +190,11 @@ class RouteReader:
             s_front = self._road.path.project(x, y)[0]
             behind = [w.id for w in self._window[:i] if w.s_end >= s_front - BEHIND_M]
             ids = behind + ahead
-            points, starts = self._join(ids)
+            points, starts = join_shapes(conn, ids)
             s_origin = self._window[i - len(behind)].s_start
         else:  # a new lane: anchor the new window at the ego's s in the old one
             ids = ahead
-            points, starts = self._join(ids)
+            points, starts = join_shapes(conn, ids)
             s_local = PathFrame(points).project(x, y)[0]
             s_old = self._road.path.project(x, y)[0] if self._road is not None else s_local
             s_origin = s_old - s_local
@@ -180,19 +210,6 @@ class RouteReader:
         self._lane, self._route = lane, route
         self._road = self._road_view(lane, ids, path)
         self._crosswalks = self._crosswalks_on(ids, path, 0.5 * self._road.lane_width)
-
-    def _join(self, lanes: Sequence[str]) -> tuple[tuple[tuple[float, float], ...], list[int]]:
-        """The lanes' shapes as one polyline, and the index of each lane's first point."""
-        points: list[tuple[float, float]] = []
-        starts = []
-        for lane in lanes:
-            shape = [(float(x), float(y)) for x, y in self._conn.lane.getShape(lane)]
-            joined = bool(points) and math.dist(shape[0], points[-1]) <= _SAME_POINT_M
-            starts.append(len(points) - 1 if joined else len(points))
-            for point in shape:
-                if not points or math.dist(point, points[-1]) > _SAME_POINT_M:
-                    points.append(point)
-        return tuple(points), starts
 
     def _road_view(self, lane: str, window: Sequence[str], path: PathFrame) -> RoadView:
         conn = self._conn

@@ -9,7 +9,6 @@ position or through the travel lane's shape, never by plain-XML coordinates
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -30,6 +29,13 @@ from pedrisk_sumo.scenario.pedestrians import PedestrianPosition
 from pedrisk_sumo.scenario.spec import ScenarioSpec
 from pedrisk_sumo.seeding import sumo_seed
 from pedrisk_sumo.sumo.net import check_net_file, street_net
+from pedrisk_sumo.sumo.route_view import (
+    crossing_junction,
+    edge_of,
+    join_shapes,
+    lanes_ahead,
+    navigation_to_heading,
+)
 from pedrisk_sumo.sumo.session import SumoSession
 
 EGO_ID = "ego"
@@ -43,9 +49,6 @@ SPEED_MODE_RAW = 32
 _TYPE_ACCEL_LIMIT = 15.0
 
 
-#: SUMO names a junction's pedestrian crossings ":<junction>_c<index>".
-_CROSSING_EDGE = re.compile(r":.+_c[0-9]+")
-
 # TraCI variable IDs (traci.constants; the same numbers in libsumo) of the subscriptions.
 _SPEED, _POS, _ANGLE, _ACCEL, _STOP = 0x40, 0x42, 0x43, 0x72, 0xB5
 _VEHICLE_VARS = (_SPEED, _POS, _ANGLE, _ACCEL, _STOP)
@@ -56,43 +59,22 @@ class SumoSetupError(RuntimeError):
     """SUMO did not build the episode as laid out (e.g. a vehicle not inserted)."""
 
 
-def navigation_to_heading(angle_deg: float) -> float:
-    """SUMO's navigational angle (0 = north, clockwise) to radians ccw from +x."""
-    return math.radians(90.0 - angle_deg)
-
-
 def lane_chain(conn: Any, first_lane: str, edges: Sequence[str]) -> list[str]:
-    """Lane IDs from ``first_lane`` along ``edges``, internal junction lanes included."""
-    lanes = [first_lane]
-    for nxt in edges[1:]:
-        for link in conn.lane.getLinks(lanes[-1]):
-            to_lane, via = link[0], link[4]
-            if to_lane.rsplit("_", 1)[0] == nxt:
-                lanes += [via, to_lane] if via else [to_lane]
-                break
-        else:
-            raise SumoSetupError(f"no connection from lane {lanes[-1]} onto edge {nxt}")
+    """Lane IDs from ``first_lane`` along ``edges`` (its own edge first),
+    internal junction lanes included."""
+    lanes = lanes_ahead(conn, first_lane, edges[1:], math.inf)
+    if edge_of(lanes[-1]) != edges[-1]:
+        raise SumoSetupError(f"no connection from lane {lanes[-1]} onto the route {list(edges)}")
     return lanes
-
-
-def _polyline(conn: Any, lanes: Sequence[str]) -> tuple[tuple[float, float], ...]:
-    points: list[tuple[float, float]] = []
-    for lane in lanes:
-        for x, y in conn.lane.getShape(lane):
-            if not points or math.hypot(x - points[-1][0], y - points[-1][1]) > 1e-6:
-                points.append((float(x), float(y)))
-    return tuple(points)
 
 
 def crosswalks_on_path(conn: Any, path: PathFrame, half_width: float) -> tuple[CrosswalkView, ...]:
     """The net's pedestrian crossings (``:<junction>_c<N>`` edges) that cut the path."""
     found = []
     for edge in conn.edge.getIDList():
-        lane = f"{edge}_0"
-        if not _CROSSING_EDGE.fullmatch(edge) or tuple(conn.lane.getAllowed(lane)) != (
-            "pedestrian",
-        ):
+        if crossing_junction(conn, edge) is None:
             continue
+        lane = f"{edge}_0"
         (x0, y0), (x1, y1) = conn.lane.getShape(lane)[0], conn.lane.getShape(lane)[-1]
         width = conn.lane.getWidth(lane)
         dx, dy = x1 - x0, y1 - y0
@@ -166,7 +148,7 @@ class SumoStreetWorld:
         spec = self._spec
         self._define_types(conn)
         first = f"{ROUTE_EDGES[0]}_{TRAVEL_LANE}"
-        path = PathFrame(_polyline(conn, lane_chain(conn, first, ROUTE_EDGES)))
+        path = PathFrame(join_shapes(conn, lane_chain(conn, first, ROUTE_EDGES))[0])
         self._road = self._road_view(conn, path)
         self._crosswalks = crosswalks_on_path(conn, path, 0.5 * self._road.lane_width)
         conn.route.add("ego_route", list(ROUTE_EDGES))
