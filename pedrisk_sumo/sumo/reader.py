@@ -3,16 +3,15 @@
 :class:`SumoReader` reads, each step, what a controller needs about the world
 around the ego, on any net, with as few TraCI calls as the data allow:
 
-- **objects**: two context subscriptions (``subscribeContext`` with the
-  vehicle and the person domain), so one step's results for every vehicle and
-  person within the read range, the ego included, arrive with the step,
-  whatever the size of the net. They are anchored on a point of interest that
-  follows the ego's front (:data:`ANCHOR_LAG_M`), not on the ego: SUMO 1.28
-  fails the next step when a subscribed object is removed (``vehicle.remove``
-  on a subscribed ego would stop a simulation over a socket), and the ego is
-  the user's to remove. Vehicles are reported when their outline is within the
-  sensor range of the ego's front bumper, persons (not riding) when their body
-  is.
+- **objects**: with a sensor range, two context subscriptions around the
+  ego's front (:class:`~pedrisk_sumo.sumo.subscriptions.ContextObjects`), so
+  one step's results for every vehicle and person within the read range, the
+  ego included, arrive with the step, whatever the size of the net; without
+  one (the whole simulation: the street), one subscription per object
+  (:class:`~pedrisk_sumo.sumo.subscriptions.SubscribedObjects`), where vehicles
+  that never move again are read once (:meth:`SumoReader.hold`). Vehicles are
+  reported when their outline is within the sensor range of the ego's front
+  bumper, persons (not riding) when their body is.
 - **person velocities**: SUMO's ``person.getSpeed`` is the speed along the
   lane a person is mapped to, and a person placed with ``person.moveToXY``
   walks across lanes (a jaywalker crossing at 1.4 m/s reads 0 m/s for seconds).
@@ -22,7 +21,8 @@ around the ego, on any net, with as few TraCI calls as the data allow:
   :data:`SPEED_MISMATCH_MPS`: then at that displacement's velocity (SUMO's
   walkers keep SUMO's clean velocity, moved persons get the one they show). A
   person read for the first time moves at SUMO's velocity (0 for a person just
-  placed); a displacement faster than :data:`PLAUSIBLE_PED_SPEED_MPS` is
+  placed; 0 when SUMO's velocities are not trusted); a displacement faster than
+  :data:`PLAUSIBLE_PED_SPEED_MPS` is
   SUMO re-placing a person, and its velocity keeps its last value. Persons are
   read :data:`PERSON_READ_MARGIN_M` beyond the sensor range, so one walking
   into range has had its displacement measured before it is reported.
@@ -45,7 +45,7 @@ Variables are named by ``traci.constants`` (libsumo uses the same numbers).
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterable
 from typing import Any, Protocol
 
 import traci.constants as tc
@@ -61,6 +61,13 @@ from pedrisk_sumo.core.snapshot import (
 )
 from pedrisk_sumo.sumo.route_view import navigation_to_heading
 from pedrisk_sumo.sumo.route_window import RouteWindow
+from pedrisk_sumo.sumo.subscriptions import (
+    PERSON_POSITION_VARS,
+    PERSON_VARS,
+    ContextObjects,
+    ObjectSource,
+    SubscribedObjects,
+)
 from pedrisk_sumo.sumo.traffic_reader import TrafficReader
 
 #: Persons are read this far beyond the sensor range [m]; chosen here: more
@@ -87,63 +94,6 @@ PLAUSIBLE_PED_SPEED_MPS = 10.0
 #: test is on their outline and SUMO's on their front bumper; chosen here:
 #: longer than an articulated bus or lorry (18.75 m) plus its width.
 VEHICLE_READ_MARGIN_M = 25.0
-
-#: The context anchor is moved to the ego's front when the front is half this
-#: far from it, so it lags the front by up to half this plus a step; the read
-#: ranges are this much larger [m]. Chosen here: half of it, 2.5 m, is a 0.1 s
-#: step at 90 km/h, and a move every other step at 50 km/h saves a TraCI call.
-ANCHOR_LAG_M = 5.0
-
-#: The read range when the reader is to read the whole net [m]: a context
-#: subscription needs a radius; chosen here: more than any city's extent.
-WHOLE_NET_M = 1.0e6
-
-#: Links are read with SUMO's stop speed up to this far beyond the ego's
-#: braking distance at its planned deceleration [m]; chosen here: farther off,
-#: no stop speed can bind within the next step (it exceeds the ego's speed by
-#: more than the car-following model's acceleration in one step).
-STOP_SPEED_LOOKAHEAD_M = 10.0
-
-#: The leader's follow speed is read while it is closer than the ego's braking
-#: distance plus this headway and STOP_SPEED_LOOKAHEAD_M; chosen here: twice
-#: SUMO's default car-following headway (tau = 1 s), beyond which the safe
-#: following speed exceeds the ego's own.
-FOLLOW_HEADWAY_S = 2.0
-#: Links are read when the nearest is within the stop-speed horizon plus this
-#: [m]; chosen here: junctions a few metres apart (on OpenStreetMap nets) are
-#: read together, so that a red light just after a junction keeps the ego
-#: out of that junction.
-LINK_CHAIN_M = 30.0
-
-#: Vehicles with right of way are looked for this far up their approaches to a
-#: junction [m]; chosen here: 7 s at 50 km/h, more than the ego needs to clear
-#: a junction from rest.
-FOE_LOOKBACK_M = 100.0
-#: A vehicle with right of way slower than this is not arriving [m/s]; chosen
-#: here: it waits (at its own red light, in a queue, or for the ego).
-FOE_MOVING_MPS = 0.5
-
-#: Vehicle variables of the context subscription (every vehicle in range, the
-#: ego too: its acceleration, lane, lane position and route come with them,
-#: at a few bytes per vehicle, rather than from a subscription on the ego).
-VEHICLE_VARS = (
-    tc.VAR_POSITION,
-    tc.VAR_ANGLE,
-    tc.VAR_SPEED,
-    tc.VAR_STOPSTATE,
-    tc.VAR_LENGTH,
-    tc.VAR_WIDTH,
-    tc.VAR_ACCELERATION,
-    tc.VAR_LANE_ID,
-    tc.VAR_LANEPOSITION,
-    tc.VAR_ROUTE_ID,
-)
-#: Person variables of the context subscription. Not the width: libsumo 1.28
-#: files a person's width in a context subscription under its type's ID, so it
-#: is read once per person with ``person.getWidth``.
-PERSON_VARS = (tc.VAR_POSITION, tc.VAR_SPEED, tc.VAR_ANGLE, tc.VAR_VEHICLE)
-#: The point-of-interest type of the context anchor (:data:`ANCHOR_PREFIX` + ego ID).
-ANCHOR_TYPE = "pedrisk_sumo.anchor"
 
 
 #: :meth:`SumoReader.status` values.
@@ -206,7 +156,6 @@ class SumoReader:
         self._conn = conn
         self._ego = ego_id
         self._range = math.inf if sensor_range_m is None else sensor_range_m
-        reach = WHOLE_NET_M if sensor_range_m is None else sensor_range_m
         self._path = path if path is not None else RouteWindow(conn, ego_id, lookahead_m)
         if traffic and not isinstance(self._path, RouteWindow):
             raise ValueError("reading traffic needs the route window (path=None)")
@@ -214,56 +163,58 @@ class SumoReader:
         self._trust_sumo = trust_sumo_speed
         self._lookahead = lookahead_m
         self._dt = conn.simulation.getDeltaT()
-        reach += ANCHOR_LAG_M
-        self._contexts = (
-            (tc.CMD_GET_VEHICLE_VARIABLE, reach + VEHICLE_READ_MARGIN_M, VEHICLE_VARS),
-            (tc.CMD_GET_PERSON_VARIABLE, reach + PERSON_READ_MARGIN_M, PERSON_VARS),
-        )
         self._views: dict[str, tuple[dict, VehicleView]] = {}
+        self._held: tuple[dict, tuple[VehicleView, ...]] = ({}, ())  #: held readings, views
+        self._vehicle_tuple: tuple[VehicleView, ...] = ()  #: the last vehicles reported
         self._persons: dict[str, tuple[float, float]] = {}  #: last positions
         self._persons_time: float | None = None
         self._radii: dict[str, float] = {}
-        self._velocities: dict[str, tuple[float, float]] = {}  #: last reported, by person
+        #: Each person reported on the last reading: what its view was made of, and the view.
+        self._ped_views: dict[str, tuple[tuple, PedestrianView]] = {}
         self._traffic = TrafficReader(conn, ego_id, lookahead_m) if traffic else None
-        #: The point of interest the contexts are anchored on.
-        self.anchor = f"{ANCHOR_TYPE}:{ego_id}:{id(self):x}"
-        self._context: dict | None = None  #: results read by status()
-        self.subscribe()
+        person_vars = PERSON_VARS if trust_sumo_speed else PERSON_POSITION_VARS
+        self._objects: ObjectSource = (
+            SubscribedObjects(conn, ego_id, person_vars)
+            if sensor_range_m is None
+            else ContextObjects(
+                conn,
+                ego_id,
+                sensor_range_m + VEHICLE_READ_MARGIN_M,
+                sensor_range_m + PERSON_READ_MARGIN_M,
+                person_vars,
+            )
+        )
+        self._read: tuple[dict, dict] | None = None  #: results read by status()
+        #: Riding persons are left out where the source reads whom they ride with.
+        self._riding_var = tc.VAR_VEHICLE if tc.VAR_VEHICLE in self._objects.person_vars else None
 
-    # -- subscriptions ------------------------------------------------------
-    def subscribe(self) -> None:
-        """Place the anchor at the ego's front and subscribe the contexts on it."""
-        conn = self._conn
-        x, y = conn.vehicle.getPosition(self._ego)
-        conn.poi.add(self.anchor, x, y, (0, 0, 0, 0), poiType=ANCHOR_TYPE)
-        self._anchor_xy = (x, y)
-        for domain, radius, variables in self._contexts:
-            conn.poi.subscribeContext(self.anchor, domain, radius, variables)
+    def hold(self, vehicle_ids: Iterable[str]) -> None:
+        """Read these vehicles once, now, and keep their views: they do not move
+        for as long as the simulation runs (parked cars whose stop outlasts it).
+        Only a reader of the whole simulation (``sensor_range_m=None``) holds."""
+        if not isinstance(self._objects, SubscribedObjects):
+            raise ValueError("only a reader of the whole simulation holds vehicles")
+        self._objects.hold(vehicle_ids)
 
     def close(self) -> None:
         """Drop the subscriptions and the anchor (if the simulation still has them)."""
-        conn = self._conn
-        if self.anchor in conn.poi.getIDList():
-            for domain, radius, _ in self._contexts:
-                conn.poi.unsubscribeContext(self.anchor, domain, radius)
-            conn.poi.remove(self.anchor)
+        self._objects.close()
 
     def status(self) -> str:
-        """:data:`READING` while the ego is in its context; :data:`NEW_SIMULATION`
-        once the anchor is gone (a new simulation); :data:`LOST` when the ego is
-        not in its context (it left the simulation, or jumped: a teleport; the
-        anchor is then moved to it if it is still there). The results read here
-        serve the next :meth:`snapshot`."""
-        conn = self._conn
-        self._context = conn.poi.getContextSubscriptionResults(self.anchor)
-        if self._ego in self._context:
+        """:data:`READING` while the ego is among the objects read;
+        :data:`NEW_SIMULATION` once the simulation is not the one the reader was
+        made in (a load); :data:`LOST` when the ego is not among them (it left
+        the simulation, or jumped out of its context: a teleport; the context
+        then moves to it). The results read here serve the next :meth:`snapshot`."""
+        objects = self._objects
+        self._read = objects.read()
+        if self._ego in self._read[0]:
             return READING
-        self._context = None
-        if self.anchor not in conn.poi.getIDList():
+        self._read = None
+        if objects.gone():
             return NEW_SIMULATION
-        if self._ego in conn.vehicle.getIDList():
-            self._anchor_xy = conn.vehicle.getPosition(self._ego)
-            conn.poi.setPosition(self.anchor, *self._anchor_xy)
+        if self._ego in self._conn.vehicle.getIDList():
+            objects.find()
         return LOST
 
     @property
@@ -274,19 +225,14 @@ class SumoReader:
     def snapshot(self) -> Snapshot:
         """The world around the ego now (the ego must be in the simulation)."""
         conn, ego = self._conn, self._ego
-        context = self._context
-        if context is None:
-            context = conn.poi.getContextSubscriptionResults(self.anchor)
-        self._context = None
-        raw = context.get(ego)
+        read = self._read if self._read is not None else self._objects.read()
+        self._read = None
+        vehicles, persons = read
+        raw = vehicles.get(ego)
         if raw is None:
-            raise RuntimeError(f"vehicle {ego!r} is not in its context (see status())")
-        vehicles, persons = _split(conn, context)
+            raise RuntimeError(f"vehicle {ego!r} is not among the objects read (see status())")
         (x, y), lane = raw[tc.VAR_POSITION], raw[tc.VAR_LANE_ID]
-        ax, ay = self._anchor_xy
-        if math.hypot(x - ax, y - ay) > 0.5 * ANCHOR_LAG_M:
-            conn.poi.setPosition(self.anchor, x, y)
-            self._anchor_xy = (x, y)
+        self._objects.follow(x, y)
         if lane:
             self._path.update(lane, raw[tc.VAR_ROUTE_ID], x, y)
         road = self._path.road
@@ -316,25 +262,36 @@ class SumoReader:
         )
 
     def _vehicles(self, results: dict, front: tuple[float, float]) -> tuple[VehicleView, ...]:
-        """Every vehicle but the ego whose outline is within range. A vehicle whose
-        readings are unchanged keeps its view (a parked car's geometry is derived once)."""
+        """Every vehicle but the ego whose outline is within range, held ones
+        included, in SUMO's order (by ID). A vehicle whose readings are unchanged
+        keeps its view (a parked car's geometry is derived once), and the same
+        views in the same order are the same tuple (perception keeps the corners
+        of the last tuple it saw)."""
+        held = self._objects.held
+        if held is not self._held[0]:  # held views, made once
+            self._held = (held, tuple(_vehicle_view(vid, raw) for vid, raw in held.items()))
+        held_views = self._held[1]
+        if len(results) == 1 and self._ego in results:  # nothing moving but the ego
+            return held_views
         out, views, kept = [], self._views, {}
+        everything = math.isinf(self._range)
         for vid, raw in results.items():
             if vid == self._ego:
                 continue
             cached = views.get(vid)
             if cached is None or cached[0] != raw:
-                (x, y), heading = raw[tc.VAR_POSITION], navigation_to_heading(raw[tc.VAR_ANGLE])
-                footprint = Footprint.from_front(
-                    x, y, heading, raw[tc.VAR_LENGTH], raw[tc.VAR_WIDTH]
-                )
-                stopped = bool(raw[tc.VAR_STOPSTATE] & 1)
-                cached = (raw, VehicleView(vid, footprint, raw[tc.VAR_SPEED], stopped))
+                cached = (raw, _vehicle_view(vid, raw))
             kept[vid] = cached
-            if cached[1].footprint.distance_to(*front) <= self._range:
+            if everything or cached[1].footprint.distance_to(*front) <= self._range:
                 out.append(cached[1])
         self._views = kept
-        return tuple(out)
+        if held_views:
+            out = sorted([*held_views, *out], key=lambda v: v.id)
+        last = self._vehicle_tuple
+        if len(out) == len(last) and all(a is b for a, b in zip(out, last, strict=True)):
+            return last
+        self._vehicle_tuple = tuple(out)
+        return self._vehicle_tuple
 
     def _radius(self, pid: str) -> float:
         """Half a person's width [m], read once."""
@@ -345,66 +302,64 @@ class SumoReader:
     def _pedestrians(
         self, results: dict, front: tuple[float, float], now: float
     ) -> tuple[PedestrianView, ...]:
-        """Every person within range who is not riding, with the velocity rule above."""
-        out, seen, velocities = [], {}, {}
+        """Every person within range who is not riding, with the velocity rule above.
+        A person read as on the last step (the same two positions, SUMO's same
+        speed and angle) keeps its view: a standing person's is made once."""
+        out, seen, made = [], {}, {}
         last = self._persons if self._persons_time is not None else {}
         dt = now - self._persons_time if self._persons_time is not None else 0.0
         if abs(dt - self._dt) < 1e-9:  # one step: the step length, not the difference's rounding
             dt = self._dt
+        views = self._ped_views
         fx, fy = front
+        everything = math.isinf(self._range)
+        trust, riding, radius_all = self._trust_sumo, self._riding_var, self._person_radius
         for pid, raw in results.items():
-            if raw[tc.VAR_VEHICLE]:
+            if riding and raw[riding]:
                 continue
-            x, y = raw[tc.VAR_POSITION]
-            seen[pid] = (x, y)
-            radius = self._person_radius or self._radius(pid)
-            if math.hypot(x - fx, y - fy) > self._range + radius:
+            xy = raw[tc.VAR_POSITION]
+            seen[pid] = xy
+            radius = radius_all or self._radius(pid)
+            if not everything and math.hypot(xy[0] - fx, xy[1] - fy) > self._range + radius:
                 continue
-            speed, heading = raw[tc.VAR_SPEED], navigation_to_heading(raw[tc.VAR_ANGLE])
-            vx, vy = speed * math.cos(heading), speed * math.sin(heading)
             before = last.get(pid)
-            if before is not None and dt > 0.0:
-                mx, my = (x - before[0]) / dt, (y - before[1]) / dt
-                if math.hypot(mx, my) > PLAUSIBLE_PED_SPEED_MPS:  # re-placed, not walked
-                    vx, vy = self._velocities.get(pid, (vx, vy) if self._trust_sumo else (0.0, 0.0))
-                elif not self._trust_sumo or math.hypot(mx - vx, my - vy) > SPEED_MISMATCH_MPS:
-                    vx, vy = mx, my
-            velocities[pid] = (vx, vy)
-            out.append(PedestrianView(pid, x, y, vx, vy, radius))
-        self._persons, self._persons_time, self._velocities = seen, now, velocities
+            key = (
+                (before, xy, dt, raw[tc.VAR_SPEED], raw[tc.VAR_ANGLE])
+                if trust
+                else (before, xy, dt)
+            )
+            cached = views.get(pid)
+            if cached is None or cached[0] != key:
+                vx, vy = self._velocity(raw, xy, before, dt, cached)
+                cached = (key, PedestrianView(pid, xy[0], xy[1], vx, vy, radius))
+            made[pid] = cached
+            out.append(cached[1])
+        self._persons, self._persons_time = seen, now
+        self._ped_views = made
         return tuple(out)
 
-
-def _split(conn: Any, context: dict) -> tuple[dict, dict]:
-    """The context results by domain (SUMO merges both contexts of the ego into
-    one dict by object ID; a vehicle and a person sharing an ID are read anew)."""
-    vehicles, persons = {}, {}
-    for oid, raw in context.items():
-        is_person, is_vehicle = tc.VAR_VEHICLE in raw, tc.VAR_STOPSTATE in raw
-        if is_person and is_vehicle:
-            vehicles[oid] = _read(conn.vehicle, oid, VEHICLE_VARS)
-            persons[oid] = _read(conn.person, oid, PERSON_VARS)
-        elif is_person:
-            persons[oid] = raw
-        elif is_vehicle:
-            vehicles[oid] = raw
-    return vehicles, persons
-
-
-_GETTERS = {
-    tc.VAR_POSITION: "getPosition",
-    tc.VAR_ANGLE: "getAngle",
-    tc.VAR_SPEED: "getSpeed",
-    tc.VAR_STOPSTATE: "getStopState",
-    tc.VAR_LENGTH: "getLength",
-    tc.VAR_WIDTH: "getWidth",
-    tc.VAR_VEHICLE: "getVehicle",
-    tc.VAR_ACCELERATION: "getAcceleration",
-    tc.VAR_LANE_ID: "getLaneID",
-    tc.VAR_LANEPOSITION: "getLanePosition",
-    tc.VAR_ROUTE_ID: "getRouteID",
-}
+    def _velocity(
+        self, raw: dict, xy: tuple[float, float], before: tuple | None, dt: float, last
+    ) -> tuple[float, float]:
+        """A person's velocity by the rule above (``before``: its last position;
+        ``last``: its last (key, view), if it was reported on the last reading)."""
+        moved = before is not None and dt > 0.0
+        if moved:
+            mx, my = (xy[0] - before[0]) / dt, (xy[1] - before[1]) / dt
+            if math.hypot(mx, my) > PLAUSIBLE_PED_SPEED_MPS:  # re-placed, not walked
+                if last is not None:
+                    return last[1].vx, last[1].vy
+                moved = False
+        if not self._trust_sumo:
+            return (mx, my) if moved else (0.0, 0.0)
+        speed, heading = raw[tc.VAR_SPEED], navigation_to_heading(raw[tc.VAR_ANGLE])
+        vx, vy = speed * math.cos(heading), speed * math.sin(heading)
+        if moved and math.hypot(mx - vx, my - vy) > SPEED_MISMATCH_MPS:
+            return mx, my
+        return vx, vy
 
 
-def _read(domain: Any, oid: str, variables: Sequence[int]) -> dict:
-    return {v: getattr(domain, _GETTERS[v])(oid) for v in variables}
+def _vehicle_view(vid: str, raw: dict) -> VehicleView:
+    (x, y), heading = raw[tc.VAR_POSITION], navigation_to_heading(raw[tc.VAR_ANGLE])
+    footprint = Footprint.from_front(x, y, heading, raw[tc.VAR_LENGTH], raw[tc.VAR_WIDTH])
+    return VehicleView(vid, footprint, raw[tc.VAR_SPEED], bool(raw[tc.VAR_STOPSTATE] & 1))

@@ -1,4 +1,11 @@
-"""The street in SUMO: lays out an episode, reads snapshots, applies decisions.
+"""The street in SUMO: lays out an episode, places its pedestrians, applies decisions.
+
+What is street-specific lives here: the vehicle types, the layout (parked
+cars, the ego, the pedestrians), their placement every step, the road view
+(the scenario's speed limit and the street's kerbs) and its crosswalks. The
+world is read by the one SUMO reader,
+:class:`~pedrisk_sumo.sumo.reader.SumoReader` (the whole street, along a
+:class:`~pedrisk_sumo.sumo.reader.FixedPath`, the parked cars read once).
 
 Positions come from SUMO (``getPosition`` is the front-bumper centre,
 ``getAngle`` navigational degrees); everything is placed by lane and lane
@@ -13,27 +20,23 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from pedrisk_sumo.core.geometry import Footprint, PathFrame
+from pedrisk_sumo.core.geometry import PathFrame
 from pedrisk_sumo.core.snapshot import (
     CrosswalkView,
-    EgoView,
-    PedestrianView,
     RoadView,
     Snapshot,
-    VehicleView,
 )
 from pedrisk_sumo.scenario.generator import EpisodeLayout
 from pedrisk_sumo.scenario.pedestrians import PedestrianPosition
 from pedrisk_sumo.scenario.spec import ScenarioSpec
 from pedrisk_sumo.seeding import sumo_seed
 from pedrisk_sumo.sumo.net import check_net_file, street_net
-from pedrisk_sumo.sumo.reader import PLAUSIBLE_PED_SPEED_MPS
+from pedrisk_sumo.sumo.reader import READING, FixedPath, SumoReader
 from pedrisk_sumo.sumo.route_view import (
     crossing_junction,
     edge_of,
     join_shapes,
     lanes_ahead,
-    navigation_to_heading,
 )
 from pedrisk_sumo.sumo.session import SumoSession
 
@@ -48,11 +51,6 @@ SPEED_MODE_RAW = 32
 _TYPE_ACCEL_LIMIT = 15.0
 
 
-# TraCI variable IDs (traci.constants; the same numbers in libsumo) of the subscriptions.
-_SPEED, _POS, _ANGLE, _ACCEL, _STOP = 0x40, 0x42, 0x43, 0x72, 0xB5
-_EGO_VARS = (_SPEED, _POS, _ANGLE, _ACCEL)
-_VEHICLE_VARS = (_SPEED, _POS, _ANGLE, _STOP)
-_PERSON_VARS = (_POS,)
 #: Radius within which SUMO looks for a lane to map a moved person onto [m]
 #: (``moveToXY``'s matchThreshold; SUMO's default is 100 m). Chosen here: 20 m
 #: reaches across the street (13 m from sidewalk edge to sidewalk edge) to the
@@ -69,10 +67,6 @@ _INVALID_ANGLE = -1073741824.0
 
 class SumoSetupError(RuntimeError):
     """SUMO did not build the episode as laid out (e.g. a vehicle not inserted)."""
-
-
-class _EgoMissing(SumoSetupError):
-    """The ego has no subscription results: it left the simulation (or never entered)."""
 
 
 def lane_chain(conn: Any, first_lane: str, edges: Sequence[str]) -> list[str]:
@@ -123,15 +117,7 @@ class SumoStreetWorld:
         self._conn: Any = None
         self._road: RoadView | None = None
         self._crosswalks: tuple[CrosswalkView, ...] = ()
-        self._last_ped_xy: dict[str, tuple[float, float]] = {}
-        self._vehicle_dims: dict[str, tuple[float, float]] = {}
-        self._vehicle_views: dict[str, tuple[dict, VehicleView]] = {}
-        #: Parked cars, read once after the layout and not subscribed.
-        self._parked_views: dict[str, VehicleView] = {}
-        self._parked_tuple: tuple[VehicleView, ...] = ()
-        #: Each pedestrian's last view, with the two positions it was made of
-        #: (reused while it stands still).
-        self._ped_views: dict[str, tuple[tuple, tuple, PedestrianView]] = {}
+        self._reader: SumoReader | None = None
         self._plan_xy: dict[str, tuple] = {}  #: id -> (s, l, (x, y)) last converted
         self._placed: dict[str, tuple[float, float]] = {}
 
@@ -166,8 +152,7 @@ class SumoStreetWorld:
     def reset(self, layout: EpisodeLayout) -> Snapshot:
         """Load SUMO and lay out the episode; returns the first snapshot."""
         conn = self._conn = self._session.load(self.sumo_command(layout.seed))
-        self._last_ped_xy, self._vehicle_dims, self._vehicle_views = {}, {}, {}
-        self._parked_views, self._ped_views, self._plan_xy = {}, {}, {}
+        self._plan_xy = {}
         self._placed: dict[str, tuple[float, float]] = {}  #: where each person was last put
         spec = self._spec
         self._define_types(conn)
@@ -211,23 +196,20 @@ class SumoStreetWorld:
                 f"SUMO parked {len(parked_now)} of {len(layout.parked)} cars"
                 f"{'' if EGO_ID in conn.vehicle.getIDList() else ' and did not insert the ego'}"
             )
-        first_snapshot = self.snapshot()
-        self._freeze_parked()
-        return first_snapshot
-
-    def _freeze_parked(self) -> None:
-        """Keep the parked cars' views and drop their subscriptions.
-
-        A parked car's stop lasts 1e7 s, longer than any episode, so it never
-        moves again; reading it every step cost SUMO and the adapter more than
-        anything else in the snapshot. The vehicle count is still checked every
-        step, and a vehicle that was not parked here stays subscribed."""
-        for vid, (_, view) in list(self._vehicle_views.items()):
-            if view.parked:
-                self._parked_views[vid] = view
-                del self._vehicle_views[vid]
-                self._conn.vehicle.unsubscribe(vid)
-        self._parked_tuple = tuple(self._parked_views.values())
+        self._reader = SumoReader(
+            conn,
+            EGO_ID,
+            None,  # the whole street
+            path=FixedPath(self._road, self._crosswalks),
+            person_radius_m=spec.pedestrians.radius_m,
+            trust_sumo_speed=False,  # every person is placed here, by moveToXY
+            traffic=False,
+        )
+        # A parked car's stop lasts 1e7 s, longer than any episode: read once.
+        self._reader.hold(car.id for car in layout.parked)
+        if self._reader.status() != READING:
+            raise SumoSetupError("the ego is not in the simulation")
+        return self._reader.snapshot()
 
     def _define_types(self, conn: Any) -> None:
         ego, parking, peds = self._spec.ego, self._spec.parking, self._spec.pedestrians
@@ -290,101 +272,6 @@ class SumoStreetWorld:
         )
 
     # -- the loop ------------------------------------------------------------
-    def _subscribe_new(self, vehicles: dict, persons: dict) -> None:
-        """Subscribe the vehicles and persons that have no subscription results
-        (all of them after a load: SUMO drops subscriptions on every load),
-        except the parked cars read once."""
-        conn = self._conn
-        for vid in conn.vehicle.getIDList():
-            if vid not in vehicles and vid not in self._parked_views:
-                conn.vehicle.subscribe(vid, _EGO_VARS if vid == EGO_ID else _VEHICLE_VARS)
-                self._vehicle_dims[vid] = (conn.vehicle.getLength(vid), conn.vehicle.getWidth(vid))
-        for pid in conn.person.getIDList():
-            if pid not in persons:
-                conn.person.subscribe(pid, _PERSON_VARS)
-
-    def snapshot(self) -> Snapshot:
-        """The world now, as plain frozen data.
-
-        Reads SUMO's subscription results (one call per domain, instead of
-        one query per attribute and object). A vehicle
-        whose position, angle, speed and stop state are unchanged since the
-        last step keeps its :class:`VehicleView` object; parked cars are read
-        once, after the layout (:meth:`_freeze_parked`), and are the same
-        objects all episode long, so their derived geometry is computed once.
-        A pedestrian standing still keeps its :class:`PedestrianView`.
-        Vehicles and pedestrians come in SUMO's order (by ID).
-        """
-        conn, road = self._conn, self._road
-        dt = self._spec.simulation.step_length_s
-        results = conn.vehicle.getAllSubscriptionResults()
-        persons = conn.person.getAllSubscriptionResults()
-        parked = self._parked_views
-        n_vehicles = len(results) + len(parked)
-        if conn.vehicle.getIDCount() != n_vehicles or conn.person.getIDCount() != len(persons):
-            if not set(parked) <= set(conn.vehicle.getIDList()):
-                raise SumoSetupError("a parked car left the simulation")
-            self._subscribe_new(results, persons)
-            results = conn.vehicle.getAllSubscriptionResults()
-            persons = conn.person.getAllSubscriptionResults()
-        ego_raw = results.get(EGO_ID)
-        if ego_raw is None:
-            raise _EgoMissing("the ego is not in the simulation")
-        if len(results) == 1:  # the street as laid out: the ego and parked cars
-            vehicles = self._parked_tuple  # one tuple all episode (perception keeps its corners)
-        else:
-            moving = self._moving_views(results)
-            vehicles = tuple(sorted([*parked.values(), *moving], key=lambda v: v.id))
-        (x, y), length_width = ego_raw[_POS], self._vehicle_dims[EGO_ID]
-        footprint = Footprint.from_front(
-            x, y, navigation_to_heading(ego_raw[_ANGLE]), *length_width
-        )
-        s, _ = road.path.project(x, y)
-        ego_view = EgoView(EGO_ID, footprint, s, ego_raw[_SPEED], ego_raw[_ACCEL])
-        pedestrians = []
-        radius = self._spec.pedestrians.radius_m
-        last_xy, ped_views = self._last_ped_xy, self._ped_views
-        for pid, raw in persons.items():
-            xy = raw[_POS]
-            last = last_xy.get(pid, xy)
-            last_xy[pid] = xy
-            cached = ped_views.get(pid)  # (last, now, view): a view is made of those two
-            if cached is None or cached[1] != xy or cached[0] != last:
-                x, y = xy
-                vx, vy = (x - last[0]) / dt, (y - last[1]) / dt
-                if math.hypot(vx, vy) > PLAUSIBLE_PED_SPEED_MPS:  # a re-placement, not a walk
-                    vx, vy = (cached[2].vx, cached[2].vy) if cached is not None else (0.0, 0.0)
-                view = PedestrianView(pid, x, y, vx, vy, radius)
-                cached = ped_views[pid] = (last, xy, view)
-            pedestrians.append(cached[2])
-        return Snapshot(
-            time=conn.simulation.getTime(),
-            step_length=dt,
-            ego=ego_view,
-            vehicles=vehicles,
-            pedestrians=tuple(pedestrians),
-            road=road,
-            crosswalks=self._crosswalks,
-        )
-
-    def _moving_views(self, results: dict) -> list[VehicleView]:
-        """Views of the subscribed vehicles other than the ego (vehicles that
-        were not parked at the layout, e.g. traffic from extra SUMO options)."""
-        vehicles = []
-        views = self._vehicle_views
-        for vid, raw in results.items():
-            if vid == EGO_ID:
-                continue
-            cached = views.get(vid)
-            if cached is None or cached[0] != raw:  # moved, or stopped / started
-                length, width = self._vehicle_dims[vid]
-                (x, y), heading = raw[_POS], navigation_to_heading(raw[_ANGLE])
-                footprint = Footprint.from_front(x, y, heading, length, width)
-                view = VehicleView(vid, footprint, raw[_SPEED], bool(raw[_STOP] & 1))
-                cached = views[vid] = (raw, view)
-            vehicles.append(cached[1])
-        return vehicles
-
     def apply(self, acceleration: float) -> None:
         """Command the ego's acceleration for the next step."""
         self._conn.vehicle.setAcceleration(
@@ -419,11 +306,8 @@ class SumoStreetWorld:
     def step(self) -> Snapshot | None:
         """Advance SUMO one step; None once the ego has left the street (arrived)."""
         self._conn.simulationStep()
-        try:
-            return self.snapshot()
-        except _EgoMissing:  # its subscription ended with it
-            if EGO_ID in self._conn.simulation.getArrivedIDList():
-                return None
-            raise SumoSetupError(
-                "the ego disappeared from the simulation without arriving"
-            ) from None
+        if self._reader.status() == READING:
+            return self._reader.snapshot()
+        if EGO_ID in self._conn.simulation.getArrivedIDList():
+            return None
+        raise SumoSetupError("the ego disappeared from the simulation without arriving")

@@ -5,8 +5,9 @@ import math
 import pytest
 
 from pedrisk_sumo import attach_controller
-from pedrisk_sumo.sumo.reader import ANCHOR_TYPE, SPEED_MISMATCH_MPS, SumoReader
+from pedrisk_sumo.sumo.reader import SPEED_MISMATCH_MPS, SumoReader
 from pedrisk_sumo.sumo.session import SumoSession
+from pedrisk_sumo.sumo.subscriptions import ANCHOR_TYPE
 from tests.sumo.helpers import add_ego, grid_args
 
 CROSS_X = 70.0  #: [m] where the jaywalker crosses j00-j10 (the ego drives along y = -1.6)
@@ -180,9 +181,9 @@ class _SpyDomain:
         return call
 
 
-def test_the_street_read_through_the_reader_is_the_street_worlds_read():
-    """The switch the street adapter can make: a FixedPath, the whole street,
-    the scenario's radius, velocities from positions, no traffic."""
+def test_reading_every_object_by_subscription_equals_reading_it_by_context():
+    """The street world's reader (no sensor range: one subscription per object,
+    parked cars held) reads what a context reader over the same street reads."""
     from pedrisk_sumo.controllers import make_controller
     from pedrisk_sumo.episode import Episode
     from pedrisk_sumo.scenario.generator import generate
@@ -193,11 +194,10 @@ def test_the_street_read_through_the_reader_is_the_street_worlds_read():
     spec = load_scenario("sc2")
     with SumoSession("libsumo") as session:
         world = SumoStreetWorld(session, spec)
-        layout = generate(spec, 3)
-        episode = Episode.start(world, layout, spec)
+        episode = Episode.start(world, generate(spec, 3), spec)
         first = episode.snapshot
         reader = SumoReader(
-            world.conn, EGO_ID, None, path=FixedPath(first.road, first.crosswalks),
+            world.conn, EGO_ID, 1.0e4, path=FixedPath(first.road, first.crosswalks),
             person_radius_m=spec.pedestrians.radius_m, trust_sumo_speed=False, traffic=False,
         )  # fmt: skip
         controller = make_controller("proposed")
@@ -209,14 +209,15 @@ def test_the_street_read_through_the_reader_is_the_street_worlds_read():
             assert reader.status() == "reading"
             mine = reader.snapshot()
             compared += 1
+            assert set(world.conn.vehicle.getAllSubscriptionResults()) == {EGO_ID}  # cars held
             assert (mine.time, mine.step_length, mine.ego) == (
                 snap.time,
                 snap.step_length,
                 snap.ego,
             )
             assert mine.road is snap.road and mine.crosswalks == snap.crosswalks
-            assert mine.vehicles == snap.vehicles  # in the same order too
-            if compared > 1:  # the reader's first reading has no displacement yet
+            assert mine.vehicles == snap.vehicles and len(snap.vehicles) == len(first.vehicles)
+            if compared > 1:  # the context reader's first reading has no displacement yet
                 assert mine.pedestrians == snap.pedestrians
         reader.close()
     assert compared > 100
