@@ -62,8 +62,10 @@ from pedrisk_sumo.core.snapshot import (
 from pedrisk_sumo.sumo.route_view import navigation_to_heading
 from pedrisk_sumo.sumo.route_window import RouteWindow
 from pedrisk_sumo.sumo.subscriptions import (
+    EGO_POSE_VARS,
     PERSON_POSITION_VARS,
     PERSON_VARS,
+    VEHICLE_VARS,
     ContextObjects,
     ObjectSource,
     SubscribedObjects,
@@ -105,6 +107,8 @@ class PathSource(Protocol):
 
     road: RoadView | None
     crosswalks: tuple[CrosswalkView, ...]
+    #: Whether it follows the ego's lane, lane position and route (read only then).
+    uses_lanes: bool
 
     def update(self, lane: str, route_id: str, x: float, y: float) -> None:
         """Follow the ego onto ``lane`` (its front at x, y); ``route_id`` its route now."""
@@ -115,6 +119,8 @@ class PathSource(Protocol):
 
 class FixedPath:
     """A path known in advance: the street's, laid out by its adapter."""
+
+    uses_lanes = False
 
     def __init__(self, road: RoadView, crosswalks: tuple[CrosswalkView, ...]) -> None:
         self.road = road
@@ -166,15 +172,17 @@ class SumoReader:
         self._views: dict[str, tuple[dict, VehicleView]] = {}
         self._held: tuple[dict, tuple[VehicleView, ...]] = ({}, ())  #: held readings, views
         self._vehicle_tuple: tuple[VehicleView, ...] = ()  #: the last vehicles reported
-        self._persons: dict[str, tuple[float, float]] = {}  #: last positions
+        self._persons: dict[str, tuple[float, float]] | None = None  #: last positions (a range)
         self._persons_time: float | None = None
         self._radii: dict[str, float] = {}
         #: Each person reported on the last reading: what its view was made of, and the view.
-        self._ped_views: dict[str, tuple[tuple, PedestrianView]] = {}
+        self._ped_views: dict[str, tuple] = {}
         self._traffic = TrafficReader(conn, ego_id, lookahead_m) if traffic else None
         person_vars = PERSON_VARS if trust_sumo_speed else PERSON_POSITION_VARS
         self._objects: ObjectSource = (
-            SubscribedObjects(conn, ego_id, person_vars)
+            SubscribedObjects(
+                conn, ego_id, person_vars, VEHICLE_VARS if self._path.uses_lanes else EGO_POSE_VARS
+            )
             if sensor_range_m is None
             else ContextObjects(
                 conn,
@@ -231,31 +239,32 @@ class SumoReader:
         raw = vehicles.get(ego)
         if raw is None:
             raise RuntimeError(f"vehicle {ego!r} is not among the objects read (see status())")
-        (x, y), lane = raw[tc.VAR_POSITION], raw[tc.VAR_LANE_ID]
+        (x, y) = raw[tc.VAR_POSITION]
         self._objects.follow(x, y)
-        if lane:
-            self._path.update(lane, raw[tc.VAR_ROUTE_ID], x, y)
+        lane, lane_pos = "", 0.0
+        if self._path.uses_lanes:
+            lane, lane_pos = raw[tc.VAR_LANE_ID], raw[tc.VAR_LANEPOSITION]
+            if lane:
+                self._path.update(lane, raw[tc.VAR_ROUTE_ID], x, y)
         road = self._path.road
         if road is None:
             raise RuntimeError(f"vehicle {ego!r} is on no lane (teleporting?)")
         footprint = Footprint.from_front(
             x, y, navigation_to_heading(raw[tc.VAR_ANGLE]), raw[tc.VAR_LENGTH], raw[tc.VAR_WIDTH]
         )
-        s = self._path.s_of(lane, raw[tc.VAR_LANEPOSITION], x, y)
+        s = self._path.s_of(lane, lane_pos, x, y)
         speed = raw[tc.VAR_SPEED]
         ego_view = EgoView(ego, footprint, s, speed, raw[tc.VAR_ACCELERATION])
         now = conn.simulation.getTime()
         traffic = None
         if self._traffic is not None and lane:
-            traffic = self._traffic.read(
-                self._path, lane, raw[tc.VAR_LANEPOSITION], speed, vehicles
-            )
+            traffic = self._traffic.read(self._path, lane, lane_pos, speed, vehicles)
         return Snapshot(
             time=now,
             step_length=self._dt,
             ego=ego_view,
-            vehicles=self._vehicles(vehicles, footprint.front),
-            pedestrians=self._pedestrians(persons, footprint.front, now),
+            vehicles=self._vehicles(vehicles, (x, y)),  # the front bumper's centre
+            pedestrians=self._pedestrians(persons, (x, y), now),
             road=road,
             crosswalks=self._path.crosswalks,
             traffic=traffic,
@@ -305,58 +314,62 @@ class SumoReader:
         """Every person within range who is not riding, with the velocity rule above.
         A person read as on the last step (the same two positions, SUMO's same
         speed and angle) keeps its view: a standing person's is made once."""
-        out, seen, made = [], {}, {}
-        last = self._persons if self._persons_time is not None else {}
-        dt = now - self._persons_time if self._persons_time is not None else 0.0
+        first = self._persons_time is None
+        dt = 0.0 if first else now - self._persons_time
         if abs(dt - self._dt) < 1e-9:  # one step: the step length, not the difference's rounding
             dt = self._dt
-        views = self._ped_views
+        # Each person's last reading: (position, the reading before, dt, SUMO's speed
+        # and angle if trusted, view); with a range, the positions of all persons read.
+        views, made, out, hypot = self._ped_views, {}, [], math.hypot
         fx, fy = front
-        everything = math.isinf(self._range)
+        reach = None if math.isinf(self._range) else self._range
+        positions: dict | None = None if reach is None else {}
+        last = self._persons
         trust, riding, radius_all = self._trust_sumo, self._riding_var, self._person_radius
+        position, speed_var, angle_var = tc.VAR_POSITION, tc.VAR_SPEED, tc.VAR_ANGLE
         for pid, raw in results.items():
-            if riding and raw[riding]:
+            if riding is not None and raw[riding]:
                 continue
-            xy = raw[tc.VAR_POSITION]
-            seen[pid] = xy
-            radius = radius_all or self._radius(pid)
-            if not everything and math.hypot(xy[0] - fx, xy[1] - fy) > self._range + radius:
-                continue
-            before = last.get(pid)
-            key = (
-                (before, xy, dt, raw[tc.VAR_SPEED], raw[tc.VAR_ANGLE])
-                if trust
-                else (before, xy, dt)
-            )
+            xy = raw[position]
             cached = views.get(pid)
-            if cached is None or cached[0] != key:
-                vx, vy = self._velocity(raw, xy, before, dt, cached)
-                cached = (key, PedestrianView(pid, xy[0], xy[1], vx, vy, radius))
+            if positions is None:  # every person is reported, so its last reading is its view's
+                before = None if first or cached is None else cached[0]
+            else:
+                positions[pid] = xy
+                before = None if first else last.get(pid)
+                radius = radius_all or self._radius(pid)
+                if hypot(xy[0] - fx, xy[1] - fy) > reach + radius:
+                    continue
+            sumo = (raw[speed_var], raw[angle_var]) if trust else None
+            if (
+                cached is None
+                or cached[0] != xy
+                or cached[1] != before
+                or cached[2] != dt
+                or cached[3] != sumo
+            ):
+                x, y = xy
+                radius = radius_all or self._radius(pid)
+                moved = before is not None and dt > 0.0
+                if moved:
+                    mx, my = (x - before[0]) / dt, (y - before[1]) / dt
+                    moved = hypot(mx, my) <= PLAUSIBLE_PED_SPEED_MPS  # else re-placed
+                if moved and not trust:
+                    vx, vy = mx, my
+                elif before is not None and dt > 0.0 and cached is not None and not moved:
+                    vx, vy = cached[4].vx, cached[4].vy  # a re-placement keeps the velocity
+                elif trust:
+                    speed, heading = sumo[0], navigation_to_heading(sumo[1])
+                    vx, vy = speed * math.cos(heading), speed * math.sin(heading)
+                    if moved and hypot(mx - vx, my - vy) > SPEED_MISMATCH_MPS:
+                        vx, vy = mx, my
+                else:
+                    vx, vy = 0.0, 0.0  # no displacement yet: a person just placed stands
+                cached = (xy, before, dt, sumo, PedestrianView(pid, x, y, vx, vy, radius))
             made[pid] = cached
-            out.append(cached[1])
-        self._persons, self._persons_time = seen, now
-        self._ped_views = made
+            out.append(cached[4])
+        self._persons, self._persons_time, self._ped_views = positions, now, made
         return tuple(out)
-
-    def _velocity(
-        self, raw: dict, xy: tuple[float, float], before: tuple | None, dt: float, last
-    ) -> tuple[float, float]:
-        """A person's velocity by the rule above (``before``: its last position;
-        ``last``: its last (key, view), if it was reported on the last reading)."""
-        moved = before is not None and dt > 0.0
-        if moved:
-            mx, my = (xy[0] - before[0]) / dt, (xy[1] - before[1]) / dt
-            if math.hypot(mx, my) > PLAUSIBLE_PED_SPEED_MPS:  # re-placed, not walked
-                if last is not None:
-                    return last[1].vx, last[1].vy
-                moved = False
-        if not self._trust_sumo:
-            return (mx, my) if moved else (0.0, 0.0)
-        speed, heading = raw[tc.VAR_SPEED], navigation_to_heading(raw[tc.VAR_ANGLE])
-        vx, vy = speed * math.cos(heading), speed * math.sin(heading)
-        if moved and math.hypot(mx - vx, my - vy) > SPEED_MISMATCH_MPS:
-            return mx, my
-        return vx, vy
 
 
 def _vehicle_view(vid: str, raw: dict) -> VehicleView:

@@ -82,6 +82,8 @@ class RouteWindow:
     drives on it.
     """
 
+    uses_lanes = True
+
     def __init__(self, conn: Any, ego_id: str, lookahead_m: float) -> None:
         self._conn = conn
         self._ego = ego_id

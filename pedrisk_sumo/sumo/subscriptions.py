@@ -37,6 +37,16 @@ VEHICLE_VARS = (
     tc.VAR_LANEPOSITION,
     tc.VAR_ROUTE_ID,
 )
+#: The ego's variables where its lane and route are not needed (a path known
+#: in advance): its pose, speed, size and acceleration.
+EGO_POSE_VARS = (
+    tc.VAR_POSITION,
+    tc.VAR_ANGLE,
+    tc.VAR_SPEED,
+    tc.VAR_LENGTH,
+    tc.VAR_WIDTH,
+    tc.VAR_ACCELERATION,
+)
 #: Person variables read. Not the width: libsumo 1.28 files a person's width
 #: in a context subscription under its type's ID, so it is read once per
 #: person with ``person.getWidth``.
@@ -159,9 +169,16 @@ class SubscribedObjects:
     from the subscriptions' (two calls a step; SUMO drops every subscription
     on a load, and the anchor with them, which :meth:`gone` tells)."""
 
-    def __init__(self, conn: Any, ego_id: str, person_vars: Sequence[int]) -> None:
+    def __init__(
+        self,
+        conn: Any,
+        ego_id: str,
+        person_vars: Sequence[int],
+        ego_vars: Sequence[int] = VEHICLE_VARS,
+    ) -> None:
         self._conn, self._ego = conn, ego_id
         self.person_vars = tuple(person_vars)
+        self._ego_vars = tuple(ego_vars)
         self._anchor = _Anchor(conn, ego_id, self)
         self.held: dict[str, dict] = {}
         #: SUMO keeps an unsubscribed vehicle's results until its next step.
@@ -208,7 +225,7 @@ class SubscribedObjects:
             self.held = {vid: raw for vid, raw in self.held.items() if vid in running}
         for vid in running:
             if vid not in vehicles and vid not in self.held:
-                conn.vehicle.subscribe(vid, VEHICLE_VARS)
+                conn.vehicle.subscribe(vid, self._ego_vars if vid == self._ego else VEHICLE_VARS)
         for pid in conn.person.getIDList():
             if pid not in persons:
                 conn.person.subscribe(pid, self.person_vars)
