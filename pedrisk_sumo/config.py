@@ -11,10 +11,11 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import os
 import sys
 import types
 import typing
-from collections.abc import Mapping
+from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import Any, TypeVar, Union
 
@@ -48,6 +49,41 @@ def read_toml(path: Path) -> dict[str, Any]:
         raise ConfigError(f"{path}: malformed TOML ({exc})") from None
 
 
+def coerce(
+    cls: type[T],
+    value: Any,
+    where: str = "",
+    *,
+    load: Callable[[str | os.PathLike], T] | None = None,
+) -> T:
+    """A ``cls`` from what a caller may pass for one: None (the defaults),
+    an instance (itself), a mapping in the TOML layout (:func:`build`, strict)
+    or, with ``load``, a TOML name or path (``load(value)``). ``where`` names
+    the argument in error messages."""
+    if isinstance(value, cls):
+        return value
+    if value is None:
+        try:
+            return cls()
+        except TypeError:  # required fields: no defaults to fall back on
+            raise TypeError(f"{where or cls.__name__}: required, got None") from None
+    if isinstance(value, Mapping):
+        return build(cls, value, f"{where}." if where else "")
+    if load is not None and isinstance(value, str | os.PathLike):
+        return load(value)
+    kinds = f"a {cls.__name__}, a mapping" + (" or a TOML path" if load is not None else "")
+    raise TypeError(f"{where or cls.__name__}: expected {kinds}, got {value!r}")
+
+
+def check_keys(given: Mapping[str, Any], known: Iterable[str], where: str = "") -> None:
+    """Every key of ``given`` is one of ``known``; else a ConfigError naming the
+    first unknown one (``where`` prefixed) with the closest known one."""
+    known = list(known)
+    for key in given:
+        if key not in known:
+            raise ConfigError(f"{where}{key}: unknown key{_suggest(key, known)}")
+
+
 def build(cls: type[T], data: Mapping[str, Any], where: str = "") -> T:
     """Construct dataclass ``cls`` from ``data``, strictly.
 
@@ -59,9 +95,7 @@ def build(cls: type[T], data: Mapping[str, Any], where: str = "") -> T:
         raise ConfigError(f"{where.rstrip('.') or '<root>'}: expected a table, got {data!r}")
     fields = {f.name: f for f in dataclasses.fields(cls) if f.init}
     hints = typing.get_type_hints(cls)
-    for key in data:
-        if key not in fields:
-            raise ConfigError(f"{where}{key}: unknown key{_suggest(key, fields)}")
+    check_keys(data, fields, where)
     kwargs = {}
     for name, field in fields.items():
         if name in data:

@@ -5,24 +5,28 @@ decision is applied, the pedestrians move, the simulator steps, collisions and
 the finish are checked. :class:`Episode` is that loop's body, one control step
 per :meth:`Episode.advance`; :func:`drive` runs it with a controller, the
 gymnasium environments (``pedrisk_sumo.envs``) with an agent's actions. Both
-are backend-agnostic (any object with the :class:`World` methods);
-:func:`run_episode` runs an episode on SUMO.
+are backend-agnostic (any object with the :class:`World` methods). :func:`run`
+runs one episode in a world that a :data:`WorldFactory` opens;
+:func:`run_episode` is :func:`run` on SUMO, and
+:func:`pedrisk_sumo.highway.world.run_highway_episode` on highway-env.
 """
 
 from __future__ import annotations
 
-import math
-from collections.abc import Sequence
+import functools
+from collections.abc import Callable, Sequence
+from contextlib import AbstractContextManager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol
 
 from pedrisk_sumo.controllers import Controller, Decision, make_controller
+from pedrisk_sumo.core.collision import nearest_pedestrian
 from pedrisk_sumo.core.record import COLLISION, FINISHED, TIMEOUT, EpisodeResult, StepRecord
 from pedrisk_sumo.core.snapshot import Snapshot
 from pedrisk_sumo.scenario.generator import EpisodeLayout, generate
 from pedrisk_sumo.scenario.pedestrians import PedestrianCrowd, PedestrianPosition
-from pedrisk_sumo.scenario.spec import ScenarioSpec, load_scenario
+from pedrisk_sumo.scenario.spec import ScenarioSpec, as_scenario
 
 
 class World(Protocol):
@@ -47,23 +51,6 @@ class EpisodeError(RuntimeError):
             f"{type(cause).__name__}: {cause}"
         )
         self.scenario, self.controller, self.seed = scenario, controller, seed
-
-
-def nearest_pedestrian(snapshot: Snapshot) -> tuple[str | None, float]:
-    """(id, clearance [m]) of the pedestrian closest to the ego's outline; clearance < 0 is a hit."""
-    best_id, best = None, float("inf")
-    f = snapshot.ego.footprint
-    # Footprint.distance_to inlined (the same arithmetic), its rotation computed once
-    c, s = math.cos(f.heading), math.sin(f.heading)
-    half_length, half_width = 0.5 * f.length, 0.5 * f.width
-    for p in snapshot.pedestrians:
-        dx, dy = p.x - f.x, p.y - f.y
-        ou = max(abs(c * dx + s * dy) - half_length, 0.0)
-        ov = max(abs(-s * dx + c * dy) - half_width, 0.0)
-        gap = math.hypot(ou, ov) - p.radius
-        if gap < best:
-            best_id, best = p.id, gap
-    return best_id, best
 
 
 @dataclass(frozen=True)
@@ -226,6 +213,41 @@ def drive(
     return episode.result(name)
 
 
+#: Opens a world for a scenario, for the duration of a ``with`` block (and
+#: closes what it started): :func:`pedrisk_sumo.sumo.world.open_street`,
+#: :func:`pedrisk_sumo.highway.world.open_highway`.
+WorldFactory = Callable[[ScenarioSpec], AbstractContextManager[World]]
+
+
+def run(
+    scenario: str | Path | ScenarioSpec,
+    controller: str | Controller,
+    seed: int,
+    world: WorldFactory,
+    *,
+    controller_name: str | None = None,
+) -> EpisodeResult:
+    """Run one episode in the world ``world(spec)`` opens, on any backend.
+
+    ``scenario`` is a name (``"sc2"``), a TOML path or a spec; ``controller`` a
+    registered name or any object with ``reset``/``act``, ``controller_name``
+    what the result calls it. Any failure is raised as :class:`EpisodeError`
+    naming the seed.
+    """
+    if seed < 0:
+        raise ValueError(f"seed must be non-negative, got {seed}")
+    spec = as_scenario(scenario)
+    if isinstance(controller, str):
+        controller_name = controller_name or controller
+        controller = make_controller(controller)
+    name = controller_name or type(controller).__name__
+    try:
+        with world(spec) as opened:
+            return drive(opened, generate(spec, seed), spec, controller, name)
+    except Exception as exc:
+        raise EpisodeError(spec.name, name, seed, exc) from exc
+
+
 def run_episode(
     scenario: str | Path | ScenarioSpec,
     controller: str | Controller,
@@ -237,32 +259,16 @@ def run_episode(
     net_file: Path | None = None,
     controller_name: str | None = None,
 ) -> EpisodeResult:
-    """Run one episode on SUMO.
+    """Run one episode on SUMO (:func:`run` in the SUMO street).
 
-    ``scenario`` is a name (``"sc2"``), a TOML path or a spec; ``controller`` a
-    registered name or any object with ``reset``/``act``. Pass a
-    :class:`~pedrisk_sumo.sumo.session.SumoSession` to reuse one SUMO across
-    episodes; otherwise one is started (``backend``) and closed here. Any
-    failure is raised as :class:`EpisodeError` naming the seed. ``net_file``
-    replaces the street net built from ``sumo_nets/`` (same edge and lane IDs).
+    Pass a :class:`~pedrisk_sumo.sumo.session.SumoSession` to reuse one SUMO
+    across episodes; otherwise one is started (``backend``) and closed here.
+    ``net_file`` replaces the street net built from ``sumo_nets/`` (same edge
+    and lane IDs).
     """
-    from pedrisk_sumo.sumo.session import SumoSession
-    from pedrisk_sumo.sumo.world import SumoStreetWorld
+    from pedrisk_sumo.sumo.world import open_street
 
-    if seed < 0:
-        raise ValueError(f"seed must be non-negative, got {seed}")
-    spec = scenario if isinstance(scenario, ScenarioSpec) else load_scenario(scenario)
-    if isinstance(controller, str):
-        controller_name = controller_name or controller
-        controller = make_controller(controller)
-    name = controller_name or type(controller).__name__
-    own = session is None
-    session = session or SumoSession(backend)
-    try:
-        world = SumoStreetWorld(session, spec, sumo_args, net_file)
-        return drive(world, generate(spec, seed), spec, controller, name)
-    except Exception as exc:
-        raise EpisodeError(spec.name, name, seed, exc) from exc
-    finally:
-        if own:
-            session.close()
+    world = functools.partial(
+        open_street, session=session, backend=backend, sumo_args=sumo_args, net_file=net_file
+    )
+    return run(scenario, controller, seed, world, controller_name=controller_name)

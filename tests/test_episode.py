@@ -100,22 +100,3 @@ def test_the_result_carries_the_crossers_step_outs():
     )
     assert step_out.time == pytest.approx(0.2) and step_out.ego_speed == pytest.approx(5.0)
     assert step_out.ego_s == pytest.approx(11.0) and step_out.distance == pytest.approx(3.0)
-
-
-def test_nearest_pedestrian_is_footprint_distance_to_bit_for_bit():
-    import random
-
-    from pedrisk_sumo.core.geometry import Footprint
-    from pedrisk_sumo.episode import nearest_pedestrian
-    from tests.core.scenes import ped
-
-    rng = random.Random(3)
-    for _ in range(200):
-        snap = scene(
-            pedestrians=[ped(f"p{i}", rng.uniform(0, 20), rng.uniform(-5, 5)) for i in range(5)]
-        )
-        f = Footprint(rng.uniform(0, 20), rng.uniform(-2, 2), rng.uniform(-4, 4), 4.5, 1.8)
-        snap = dataclasses.replace(snap, ego=dataclasses.replace(snap.ego, footprint=f))
-        gaps = [f.distance_to(p.x, p.y) - p.radius for p in snap.pedestrians]
-        best = min(range(5), key=gaps.__getitem__)
-        assert nearest_pedestrian(snap) == (f"p{best}", gaps[best])

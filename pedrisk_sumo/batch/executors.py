@@ -1,8 +1,14 @@
-"""Where jobs run: in this process, a local process pool, or a Dask cluster.
+"""Where jobs run: ``concurrent.futures`` executors, and the jobs' results as they finish.
 
-All three give the same results for the same jobs: each episode reloads SUMO
-with its own seed and resets its controller, so nothing carries over between
-the jobs a worker runs.
+:func:`open_executor` gives an :class:`~concurrent.futures.Executor`: this
+process (:class:`InlineExecutor`, ``--workers 1``), a local
+:class:`~concurrent.futures.ProcessPoolExecutor` of spawned workers (each its
+own libsumo), or an existing Dask cluster
+(``distributed.Client.get_executor``). All of them give the same results for
+the same jobs: each episode reloads SUMO with its own seed and resets its
+controller, so nothing carries over between the jobs a worker runs.
+:func:`completed` runs jobs on any of them and yields their results as they
+finish.
 
 A local pool's workers end with the process that started them, however it
 ends (even by SIGKILL, which runs no clean-up): each worker asks Linux for a
@@ -22,8 +28,10 @@ import sys
 import threading
 import time
 from collections.abc import Callable, Iterable, Iterator
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
 from typing import Any
+
+from pedrisk_sumo.batch.worker import close_worker_session, kill_worker_sumo
 
 #: How often a worker checks that its parent is alive [s]; chosen here: an
 #: orphan is gone within a second, at no measurable cost.
@@ -54,71 +62,72 @@ def _exit_when_orphaned(parent_pid: int) -> None:
 def _exit_now(*_: object) -> None:
     """Kill this worker's SUMO and exit, with no clean-up: nobody is left to
     collect its results (also the SIGTERM handler)."""
-    from pedrisk_sumo.batch.jobs import kill_worker_sumo
-
     kill_worker_sumo()
     os._exit(1)
 
 
-class InProcess:
-    """Runs jobs one after the other here (``--workers 1``)."""
+class InlineExecutor(Executor):
+    """An executor that runs each job here, when it is submitted (``--workers 1``)."""
 
-    def run(self, fn: Callable[[Any], Any], jobs: Iterable[Any]) -> Iterator[Any]:
-        for job in jobs:
-            yield fn(job)
+    #: A job's result is there when submit returns (:func:`completed` submits one at a time).
+    runs_on_submit = True
 
-    def close(self) -> None:
-        """Stops this process's SUMO (libsumo allows one per process)."""
-        from pedrisk_sumo.batch.jobs import close_worker_session
+    def submit(self, fn: Callable[..., Any], /, *args: Any, **kwargs: Any) -> Future:
+        future: Future = Future()
+        future.set_running_or_notify_cancel()
+        try:
+            future.set_result(fn(*args, **kwargs))
+        except Exception as exc:  # noqa: BLE001 - the future holds it, as a pool's would
+            future.set_exception(exc)
+        return future
 
-        close_worker_session()
 
+@contextlib.contextmanager
+def open_executor(workers: int, dask_address: str | None = None) -> Iterator[Executor]:
+    """An executor for a ``with`` block: a Dask cluster's (``dask_address``), this
+    process (``workers == 1``) or a pool of ``workers`` spawned processes. At the
+    end of the block a pool is shut down (its queued jobs cancelled), the Dask
+    client closed, and this process's SUMO stopped."""
+    if dask_address:
+        from distributed import Client
 
-class LocalPool:
-    """A pool of worker processes (spawned: each gets its own libsumo)."""
-
-    def __init__(self, workers: int) -> None:
-        self._pool = ProcessPoolExecutor(
+        client = Client(dask_address)
+        try:
+            yield client.get_executor(pure=False)  # pure=False: equal jobs all run
+        finally:
+            client.close()
+    elif workers == 1:
+        try:
+            yield InlineExecutor()
+        finally:
+            close_worker_session()
+    else:
+        pool = ProcessPoolExecutor(
             workers,
             mp_context=multiprocessing.get_context("spawn"),
             initializer=watch_parent,
             initargs=(os.getpid(),),
         )
-
-    def run(self, fn: Callable[[Any], Any], jobs: Iterable[Any]) -> Iterator[Any]:
-        futures = [self._pool.submit(fn, job) for job in jobs]
         try:
-            for future in as_completed(futures):
-                yield future.result()
+            yield pool
         finally:
-            for future in futures:
-                future.cancel()
-
-    def close(self) -> None:
-        self._pool.shutdown(wait=True, cancel_futures=True)
+            pool.shutdown(wait=True, cancel_futures=True)
 
 
-class DaskCluster:
-    """Jobs on an existing Dask cluster (``distributed``); pure=False so every
-    job runs even if two are equal."""
-
-    def __init__(self, address: str) -> None:
-        from distributed import Client
-
-        self._client = Client(address)
-
-    def run(self, fn: Callable[[Any], Any], jobs: Iterable[Any]) -> Iterator[Any]:
-        from distributed import as_completed as dask_completed
-
-        futures = self._client.map(fn, list(jobs), pure=False)
-        for future in dask_completed(futures):
+def completed(executor: Executor, fn: Callable[[Any], Any], jobs: Iterable[Any]) -> Iterator[Any]:
+    """``fn(job)`` of every job, in the order they finish (a job's exception is
+    raised when its turn comes). Jobs not yet finished are cancelled when the
+    caller stops early. An executor that runs each job as it is submitted
+    (:class:`InlineExecutor`) gets one at a time, so results still come as
+    they finish."""
+    if getattr(executor, "runs_on_submit", False):
+        for job in jobs:
+            yield executor.submit(fn, job).result()
+        return
+    futures = [executor.submit(fn, job) for job in jobs]
+    try:
+        for future in as_completed(futures):
             yield future.result()
-
-    def close(self) -> None:
-        self._client.close()
-
-
-def make_executor(workers: int, dask_address: str | None):
-    if dask_address:
-        return DaskCluster(dask_address)
-    return InProcess() if workers == 1 else LocalPool(workers)
+    finally:
+        for future in futures:
+            future.cancel()

@@ -1,20 +1,23 @@
 """One episode as a picklable job, and its execution in a worker process.
 
-A worker keeps one SUMO session for all the jobs it runs (libsumo allows one
-simulation per process) and restarts it after a failure.
+A job runs on a simulator (:data:`SUMO` or :data:`HIGHWAY`); a SUMO job also
+says how SUMO is reached and run (:class:`SumoOptions`: libsumo or traci,
+SUMO's options, FCD output, the net). A worker keeps one SUMO session for all
+the jobs it runs (:mod:`pedrisk_sumo.batch.worker`).
 """
 
 from __future__ import annotations
 
+import functools
 import math
 import traceback
-from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from pedrisk_sumo.batch.worker import close_worker_session, worker_session
 from pedrisk_sumo.controllers import make_controller
 from pedrisk_sumo.controllers.config import ControllerConfig
-from pedrisk_sumo.episode import run_episode
+from pedrisk_sumo.episode import WorldFactory, run
 from pedrisk_sumo.metrics import EpisodeMetrics, episode_metrics
 from pedrisk_sumo.scenario.spec import ScenarioSpec
 
@@ -28,9 +31,26 @@ COLUMNS = (
     "n_parked", "n_pedestrians", "n_crossing",
 )  # fmt: skip
 ERROR_COLUMNS = ("scenario", "controller", "episode", "seed", "error", "traceback")
-#: ``Job.backend`` that runs the episode on highway-env instead of SUMO
-#: (``libsumo`` / ``traci``); SUMO's options (sumo_args, fcd_dir, net_file) do not apply.
-HIGHWAY_BACKEND = "highway"
+#: The simulators a job runs on.
+SUMO, HIGHWAY = "sumo", "highway"
+
+
+@dataclass(frozen=True)
+class SumoOptions:
+    """How a SUMO episode is run: what only SUMO has."""
+
+    transport: str = "libsumo"  #: libsumo (in this process) or traci (a sumo process)
+    args: tuple[str, ...] = ()  #: further SUMO options
+    fcd_dir: str | None = None  #: keep SUMO's FCD trajectory of every episode here
+    net_file: str | None = None  #: a street net in place of the one built from sumo_nets/
+
+
+def check_simulator(simulator: str, sumo: SumoOptions | None) -> None:
+    """A known simulator, and SUMO's options only with SUMO."""
+    if simulator not in (SUMO, HIGHWAY):
+        raise ValueError(f"unknown simulator {simulator!r}; valid: {SUMO}, {HIGHWAY}")
+    if simulator != SUMO and sumo is not None:
+        raise ValueError(f"SUMO's options do not apply to {simulator}")
 
 
 @dataclass(frozen=True)
@@ -40,10 +60,12 @@ class Job:
     controller_config: ControllerConfig
     episode: int
     seed: int
-    backend: str = "libsumo"
-    sumo_args: tuple[str, ...] = ()
-    fcd_dir: str | None = None
-    net_file: str | None = None
+    simulator: str = SUMO
+    #: SUMO's options (None: the defaults); only for the SUMO simulator.
+    sumo: SumoOptions | None = None
+
+    def __post_init__(self) -> None:
+        check_simulator(self.simulator, self.sumo)
 
     @property
     def key(self) -> tuple[str, int]:
@@ -61,39 +83,8 @@ def fcd_path(fcd_dir: str, controller: str, episode: int) -> Path:
     return Path(fcd_dir) / f"{controller}_{episode:05d}.fcd.xml"
 
 
-class _Worker:
-    """Per-process state: the SUMO session reused across jobs."""
-
-    session = None
-
-
-def worker_session(backend: str):
-    """The SUMO session this process keeps for its jobs (started on first use)."""
-    from pedrisk_sumo.sumo.session import SumoSession
-
-    if _Worker.session is None or _Worker.session.backend != backend:
-        if _Worker.session is not None:
-            _Worker.session.close()
-        _Worker.session = SumoSession(backend)
-    return _Worker.session
-
-
-def close_worker_session() -> None:
-    """Stop the SUMO session this process keeps for its jobs."""
-    if _Worker.session is not None:
-        _Worker.session.close()
-        _Worker.session = None
-
-
 def _metrics(job: Job, result) -> EpisodeMetrics:
     return episode_metrics(result, job.controller_config)
-
-
-def kill_worker_sumo() -> None:
-    """Kill this process's SUMO at once (a traci sumo; libsumo goes with the
-    process): for a worker about to exit because its parent died."""
-    if _Worker.session is not None:
-        _Worker.session.kill()
 
 
 def row_of(metrics: EpisodeMetrics, episode: int) -> dict:
@@ -102,32 +93,34 @@ def row_of(metrics: EpisodeMetrics, episode: int) -> dict:
     return {c: row[c] for c in COLUMNS}
 
 
+def world_of(job: Job) -> WorldFactory:
+    """Where ``job`` runs: highway-env, or the street in this worker's SUMO."""
+    if job.simulator == HIGHWAY:
+        from pedrisk_sumo.highway.world import open_highway
+
+        return open_highway
+    from pedrisk_sumo.sumo.world import open_street
+
+    sumo = job.sumo or SumoOptions()
+    args = sumo.args
+    if sumo.fcd_dir is not None:
+        args = (*args, "--fcd-output", str(fcd_path(sumo.fcd_dir, job.controller, job.episode)))
+    return functools.partial(
+        open_street,
+        session=worker_session(sumo.transport),
+        sumo_args=args,
+        net_file=Path(sumo.net_file) if sumo.net_file else None,
+    )
+
+
 def run_job(job: Job) -> JobOutcome:
     """Run one episode; never raises: a failure becomes an errors.csv row."""
     try:
-        if job.backend == HIGHWAY_BACKEND:
-            from pedrisk_sumo.highway.world import run_highway_episode
-
-            result = run_highway_episode(
-                job.scenario,
-                make_controller(job.controller, job.controller_config),
-                job.seed,
-                controller_name=job.controller,
-            )
-            return JobOutcome(job.key, row_of(_metrics(job, result), job.episode), None)
-        args: Sequence[str] = job.sumo_args
-        if job.fcd_dir is not None:
-            args = (*args, "--fcd-output", str(fcd_path(job.fcd_dir, job.controller, job.episode)))
-        result = run_episode(
-            job.scenario,
-            make_controller(job.controller, job.controller_config),
-            job.seed,
-            session=worker_session(job.backend),
-            sumo_args=args,
-            net_file=Path(job.net_file) if job.net_file else None,
-            controller_name=job.controller,
+        controller = make_controller(job.controller, job.controller_config)
+        result = run(
+            job.scenario, controller, job.seed, world_of(job), controller_name=job.controller
         )
-        if job.fcd_dir is not None:
+        if job.sumo is not None and job.sumo.fcd_dir is not None:
             close_worker_session()  # flushes the FCD file
         return JobOutcome(job.key, row_of(_metrics(job, result), job.episode), None)
     except Exception as exc:  # noqa: BLE001 - recorded, the sweep goes on

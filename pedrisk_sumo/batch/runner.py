@@ -15,7 +15,18 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from pedrisk_sumo.batch.jobs import COLUMNS, ERROR_COLUMNS, Job, JobOutcome, format_value, run_job
+from pedrisk_sumo.batch.executors import completed
+from pedrisk_sumo.batch.jobs import (
+    COLUMNS,
+    ERROR_COLUMNS,
+    SUMO,
+    Job,
+    JobOutcome,
+    SumoOptions,
+    check_simulator,
+    format_value,
+    run_job,
+)
 from pedrisk_sumo.batch.overrides import RunConfig
 from pedrisk_sumo.batch.report import (
     controller_summary,
@@ -37,21 +48,30 @@ class Evaluation:
     controllers: tuple[str, ...]
     episodes: int
     seed: int
-    backend: str = "libsumo"
-    sumo_args: tuple[str, ...] = ()
-    fcd_dir: str | None = None
-    net_file: str | None = None
+    simulator: str = SUMO
+    #: SUMO's options (None: the defaults); only for the SUMO simulator.
+    sumo: SumoOptions | None = None
+
+    def __post_init__(self) -> None:
+        check_simulator(self.simulator, self.sumo)
 
     def manifest(self) -> dict:
-        """What must match for --resume to continue a run."""
+        """What must match for --resume to continue a run (run.json; its
+        ``backend`` is SUMO's transport, or the simulator if not SUMO)."""
+        on_sumo = self.simulator == SUMO
+        sumo = self.sumo or SumoOptions()
         return {
             "scenario": self.run.scenario.name,
             "seed": self.seed,
-            "backend": self.backend,
-            "sumo_args": list(self.sumo_args),
-            "net_file": self.net_file,
+            "backend": sumo.transport if on_sumo else self.simulator,
+            "sumo_args": list(sumo.args) if on_sumo else [],
+            "net_file": sumo.net_file if on_sumo else None,
             "config": self.run.as_dict(),
         }
+
+    @property
+    def fcd_dir(self) -> str | None:
+        return self.sumo.fcd_dir if self.sumo is not None else None
 
     def jobs(self) -> list[Job]:
         return [
@@ -61,10 +81,8 @@ class Evaluation:
                 self.run.controller,
                 i,
                 episode_seed(self.seed, i),
-                self.backend,
-                self.sumo_args,
-                self.fcd_dir,
-                self.net_file,
+                self.simulator,
+                self.sumo,
             )
             for i in range(self.episodes)
             for c in self.controllers
@@ -159,7 +177,7 @@ def evaluate(
     rows_out, errors_out = _Appender(episodes_csv, COLUMNS), _Appender(errors_csv, ERROR_COLUMNS)
     failures = 0
     try:
-        for outcome in executor.run(job_fn, todo):
+        for outcome in completed(executor, job_fn, todo):
             if outcome.row is not None:
                 rows_out.write(outcome.row)
             else:

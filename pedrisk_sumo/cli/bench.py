@@ -15,7 +15,6 @@ Benchmarks are not tests: nothing asserts a time.
 
 from __future__ import annotations
 
-import argparse
 import cProfile
 import io
 import json
@@ -28,7 +27,13 @@ import tempfile
 import time
 from collections.abc import Sequence
 
-from pedrisk_sumo.config import ConfigError, UnknownNameError
+from pedrisk_sumo.cli.common import (
+    BAD_INPUT,
+    Parser,
+    controller_names,
+    int_at_least,
+    usage_error,
+)
 from pedrisk_sumo.controllers import make_controller
 from pedrisk_sumo.episode import drive, run_episode
 from pedrisk_sumo.scenario.generator import generate
@@ -37,11 +42,7 @@ from pedrisk_sumo.seeding import episode_seed
 from pedrisk_sumo.sumo.session import SumoSession
 from pedrisk_sumo.sumo.world import SumoStreetWorld
 
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:
-        print(f"bench.py: error: {message}", file=sys.stderr)
-        raise SystemExit(2)
+PROG = "bench.py"
 
 
 def _measure(
@@ -162,13 +163,16 @@ def _ratio(cost: float, bare: float) -> float:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    p = _Parser(prog="bench.py", description=__doc__.splitlines()[0])
+    p = Parser(prog=PROG, description=__doc__.splitlines()[0])
     p.add_argument("--scenario", default="sc3")
-    p.add_argument("--episodes", type=int, default=20)
+    p.add_argument("--episodes", type=int_at_least(1), default=20)
     p.add_argument("--controllers", default="proposed,b1,b2,b3,oracle")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--seed", type=int_at_least(0), default=0)
     p.add_argument(
-        "--repeat", type=int, default=1, help="measure N times, interleaved; keep each best"
+        "--repeat",
+        type=int_at_least(1),
+        default=1,
+        help="measure N times, interleaved; keep each best",
     )
     p.add_argument("--json", action="store_true", help="print one JSON object on the last line")
     p.add_argument("--profile", action="store_true", help="profile the first controller (cProfile)")
@@ -178,17 +182,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         help="memory mode: run --episodes episodes of the first controller in one process "
         "and print the resident memory every tenth of the run",
     )
-    args = p.parse_args(argv)
     try:
-        if args.episodes < 1 or args.seed < 0 or args.repeat < 1:
-            raise ConfigError("--episodes and --repeat must be >= 1 and --seed >= 0")
+        args = p.parse_args(argv)
         spec = load_scenario(args.scenario)
-        names = [c.strip() for c in args.controllers.split(",") if c.strip()]
-        for name in names:
-            make_controller(name)
-    except (ConfigError, UnknownNameError) as exc:
-        print(f"bench.py: error: {exc}", file=sys.stderr)
-        return 2
+        names = controller_names(args.controllers)
+    except BAD_INPUT as exc:
+        return usage_error(PROG, exc)
     seeds = [episode_seed(args.seed, i) for i in range(args.episodes)]
     load_before = os.getloadavg()
     jit_start = _jit_start_cost() if not (args.memory or args.profile) else {}

@@ -13,7 +13,6 @@ Exit status: 0; 1 if some episode failed (see the points' errors.csv); 2 bad inp
 
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 from collections.abc import Sequence
@@ -28,14 +27,17 @@ from pedrisk_sumo.batch.calibration import (
     residuals,
 )
 from pedrisk_sumo.batch.overrides import load_sweep
+from pedrisk_sumo.cli.common import (
+    BAD_INPUT,
+    EXIT_USAGE,
+    Parser,
+    int_at_least,
+    usage_error,
+)
 from pedrisk_sumo.config import ConfigError
 from pedrisk_sumo.scenario.spec import scenario_names
 
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:
-        print(f"calibrate.py: error: {message}", file=sys.stderr)
-        raise SystemExit(2)
+PROG = "calibrate.py"
 
 
 def score(out: Path, sweep_file: Path) -> dict:
@@ -100,20 +102,22 @@ def main(argv: Sequence[str] | None = None) -> int:
     if "--" in argv:
         cut = argv.index("--")
         argv, passthrough = argv[:cut], argv[cut + 1 :]
-    p = _Parser(prog="calibrate.py", description=__doc__.splitlines()[0])
+    p = Parser(prog=PROG, description=__doc__.splitlines()[0])
     p.add_argument("--sweep", type=Path, required=True, help="the sweep TOML of the unknowns")
-    p.add_argument("--episodes", type=int, default=100, help="episodes per point and baseline")
+    p.add_argument(
+        "--episodes",
+        type=int_at_least(1),
+        default=100,
+        help="episodes per point and baseline",
+    )
     p.add_argument("--out", type=Path, required=True)
-    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--workers", type=int_at_least(1), default=2)
     p.add_argument("--score-only", action="store_true", help="score an existing sweep folder")
-    args = p.parse_args(argv)
     try:
+        args = p.parse_args(argv)
         load_sweep(args.sweep)
-        if args.episodes < 1:
-            raise ConfigError("--episodes must be at least 1")
-    except ConfigError as exc:
-        print(f"calibrate.py: error: {exc}", file=sys.stderr)
-        return 2
+    except BAD_INPUT as exc:
+        return usage_error(PROG, exc)
     status = 0
     if not args.score_only:
         from pedrisk_sumo.cli.run_sumo import main as run_sumo
@@ -136,13 +140,12 @@ def main(argv: Sequence[str] | None = None) -> int:
                 *passthrough,
             ]  # fmt: skip
         )
-        if status == 2:
-            return 2
+        if status == EXIT_USAGE:
+            return EXIT_USAGE
     try:
         doc = score(args.out, args.sweep)
     except ConfigError as exc:
-        print(f"calibrate.py: error: {exc}", file=sys.stderr)
-        return 2
+        return usage_error(PROG, exc)
     (args.out / "calibration.json").write_text(json.dumps(doc, indent=1) + "\n")
     text = markdown(doc)
     (args.out / "calibration.md").write_text(text)

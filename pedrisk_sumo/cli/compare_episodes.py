@@ -9,11 +9,14 @@ all of them agree, 1 otherwise, 2 on bad input.
 
 from __future__ import annotations
 
-import argparse
 import csv
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+
+from pedrisk_sumo.cli.common import Parser, UsageError, usage_error
+
+PROG = "compare_episodes.py"
 
 
 def read_rows(path: Path) -> dict[tuple[str, int], dict[str, str]]:
@@ -32,15 +35,14 @@ def differences(
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="compare_episodes.py", description=__doc__.splitlines()[0])
+    p = Parser(prog=PROG, description=__doc__.splitlines()[0])
     p.add_argument("first", type=Path)
     p.add_argument("second", type=Path)
-    args = p.parse_args(argv)
     try:
+        args = p.parse_args(argv)
         a, b = read_rows(args.first), read_rows(args.second)
-    except (OSError, KeyError, ValueError) as exc:
-        print(f"compare_episodes.py: error: {exc}", file=sys.stderr)
-        return 2
+    except (UsageError, OSError, KeyError, ValueError) as exc:
+        return usage_error(PROG, exc)
     shared, diff = differences(a, b)
     for (controller, episode), column, x, y in diff:
         print(f"{controller} episode {episode}: {column} {x} -> {y}")

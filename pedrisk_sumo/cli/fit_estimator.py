@@ -18,7 +18,6 @@ Exit status: 0, or 2 for bad input (one line).
 
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 from collections.abc import Sequence
@@ -27,8 +26,16 @@ from pathlib import Path
 
 import numpy as np
 
-from pedrisk_sumo.config import ConfigError, UnknownNameError
-from pedrisk_sumo.controllers.config import ControllerConfig, load_controller_config
+from pedrisk_sumo.cli.common import (
+    BAD_INPUT,
+    Parser,
+    int_at_least,
+    non_negative,
+    progress,
+    usage_error,
+)
+from pedrisk_sumo.config import ConfigError
+from pedrisk_sumo.controllers.config import as_controller_config
 from pedrisk_sumo.core.estimator import EstimatorWeights
 from pedrisk_sumo.learning.logistic import brier, fit_logistic, log_loss, reliability, sigmoid
 from pedrisk_sumo.scenario.spec import load_scenario
@@ -41,12 +48,7 @@ L2 = 1.0
 #: Reliability bins of width 0.1 on [0, 1]; chosen here.
 BINS = 10
 FEATURES = tuple(f.name for f in fields(EstimatorWeights))  #: z's order: bias, n1, n2, d1, d2, d3
-
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:
-        print(f"fit_estimator.py: error: {message}", file=sys.stderr)
-        raise SystemExit(2)
+PROG = "fit_estimator.py"
 
 
 def scores(p: np.ndarray, y: np.ndarray) -> dict:
@@ -105,22 +107,19 @@ def reliability_figure(z, y, w_heuristic, w_fitted, path: Path, title: str) -> N
     plt.close(fig)
 
 
-def collect(spec, config, seeds, workers: int, progress):
-    from pedrisk_sumo.batch.executors import make_executor
+def collect(spec, config, seeds, workers: int, tick):
+    from pedrisk_sumo.batch.executors import completed, open_executor
     from pedrisk_sumo.learning.dataset import SampleJob, Samples
 
     jobs = [SampleJob(spec, config, seed) for seed in seeds]
-    executor = make_executor(workers, None)
     parts: dict[int, Samples] = {}
     index = {seed: i for i, seed in enumerate(seeds)}
-    try:  # episodes finish in any order; the data set keeps the seeds' order
-        for seed, samples in executor.run(_with_seed, jobs):
+    with open_executor(workers) as executor:  # episodes finish in any order
+        for seed, samples in completed(executor, _with_seed, jobs):
             parts[index[seed]] = samples
-            if progress is not None:
-                progress(1)
-    finally:
-        executor.close()
-    return Samples.concat([parts[i] for i in range(len(seeds))])
+            if tick is not None:
+                tick(1)
+    return Samples.concat([parts[i] for i in range(len(seeds))])  # in the seeds' order
 
 
 def _with_seed(job):
@@ -130,44 +129,36 @@ def _with_seed(job):
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    p = _Parser(prog="fit_estimator.py", description=__doc__.splitlines()[0])
+    p = Parser(prog=PROG, description=__doc__.splitlines()[0])
     p.add_argument("--scenario", default="sc2", help="sc1, sc2, sc3 or a scenario TOML path")
-    p.add_argument("--episodes", type=int, default=200, help="training episodes (as many held out)")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument(
+        "--episodes",
+        type=int_at_least(1),
+        default=200,
+        help="training episodes (as many held out)",
+    )
+    p.add_argument("--seed", type=int_at_least(0), default=0)
     p.add_argument("--out", type=Path, required=True, help="output folder")
     p.add_argument(
         "--config", type=Path, help="controller configuration TOML (the collecting policy)"
     )
-    p.add_argument("--workers", type=int, default=2)
-    p.add_argument("--l2", type=float, default=L2, help=f"penalty strength (default {L2:g})")
+    p.add_argument("--workers", type=int_at_least(1), default=2)
+    p.add_argument("--l2", type=non_negative, default=L2, help=f"penalty strength (default {L2:g})")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
-    args = p.parse_args(argv)
     try:
-        if args.episodes < 1 or args.seed < 0 or args.workers < 1 or args.l2 < 0:
-            raise ConfigError("--episodes and --workers must be >= 1, --seed and --l2 >= 0")
+        args = p.parse_args(argv)
         spec = load_scenario(args.scenario)
-        config = load_controller_config(args.config) if args.config else ControllerConfig()
+        config = as_controller_config(args.config, "--config")
         if (args.out / "weights.toml").exists():
             raise ConfigError(f"{args.out} already holds weights.toml; choose another --out")
-    except (ConfigError, UnknownNameError) as exc:
-        print(f"fit_estimator.py: error: {exc}", file=sys.stderr)
-        return 2
+    except BAD_INPUT as exc:
+        return usage_error(PROG, exc)
     n = args.episodes
     train_seeds = [episode_seed(args.seed, i) for i in range(n)]
     heldout_seeds = [episode_seed(args.seed, n + i) for i in range(n)]
-    bar = None
-    tick = None
-    if not args.quiet and sys.stderr.isatty():
-        from tqdm import tqdm
-
-        bar = tqdm(total=2 * n, desc="episodes", unit="ep", file=sys.stderr)
-        tick = bar.update
-    try:
+    with progress(2 * n, args.quiet) as tick:
         train = collect(spec, config, train_seeds, args.workers, tick)
         heldout = collect(spec, config, heldout_seeds, args.workers, tick)
-    finally:
-        if bar is not None:
-            bar.close()
     fit = fit_logistic(train.z, train.y, args.l2)
     w_h = config.estimator.weights.vector
     doc = {

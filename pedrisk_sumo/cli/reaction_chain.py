@@ -15,7 +15,6 @@ Exit status: 0, or 2 for bad input (one line).
 
 from __future__ import annotations
 
-import argparse
 import math
 import statistics
 import sys
@@ -23,7 +22,8 @@ from collections import defaultdict
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from pedrisk_sumo.config import ConfigError, UnknownNameError
+from pedrisk_sumo.cli.common import BAD_INPUT, Parser, int_at_least, usage_error
+from pedrisk_sumo.config import ConfigError
 from pedrisk_sumo.controllers import make_controller
 from pedrisk_sumo.controllers.config import ControllerConfig
 from pedrisk_sumo.episode import Episode, World
@@ -135,25 +135,20 @@ def summarize(reactions: Sequence[Reaction]) -> list[tuple[str, int, str]]:
     return rows
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:
-        print(f"reaction_chain.py: error: {message}", file=sys.stderr)
-        raise SystemExit(2)
+PROG = "reaction_chain.py"
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     from pedrisk_sumo.sumo.session import SumoSession
     from pedrisk_sumo.sumo.world import SumoStreetWorld
 
-    p = _Parser(prog="reaction_chain.py", description=__doc__.splitlines()[0])
+    p = Parser(prog=PROG, description=__doc__.splitlines()[0])
     p.add_argument("--scenario", default="sc2")
-    p.add_argument("--episodes", type=int, default=40)
+    p.add_argument("--episodes", type=int_at_least(1), default=40)
     p.add_argument("--controllers", default="b1,proposed,oracle")
-    p.add_argument("--seed", type=int, default=0)
-    args = p.parse_args(argv)
+    p.add_argument("--seed", type=int_at_least(0), default=0)
     try:
-        if args.episodes < 1 or args.seed < 0:
-            raise ConfigError("--episodes must be >= 1 and --seed >= 0")
+        args = p.parse_args(argv)
         spec = load_scenario(args.scenario)
         names = [c.strip() for c in args.controllers.split(",") if c.strip()]
         for name in names:
@@ -161,9 +156,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                 raise ConfigError(
                     f"{name}: not an occlusion-aware controller (it perceives nothing)"
                 )
-    except (ConfigError, UnknownNameError) as exc:
-        print(f"reaction_chain.py: error: {exc}", file=sys.stderr)
-        return 2
+    except BAD_INPUT as exc:
+        return usage_error(PROG, exc)
     cfg = ControllerConfig()
     print(
         f"{spec.name}, {args.episodes} episodes, seed {args.seed}; step "

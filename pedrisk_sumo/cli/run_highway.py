@@ -5,7 +5,7 @@ The same flags (where they apply) and the same output contract as
 ``table.md`` and figures in ``--out`` (default ``results/highway/<scenario>/``),
 and the table on standard output. ``--record PATH`` (.gif, or .mp4 with the
 ``video`` extra) also saves the first episode of the first controller with
-the visibility polygon and the controller's state drawn on top.
+what the controller perceived and its state drawn on top.
 
 Exit status: 0 success, 1 some episode failed (recorded in errors.csv), 2 bad
 input (one line, no traceback; a failed recording after the run too, with the
@@ -18,25 +18,25 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from pedrisk_sumo.batch.jobs import HIGHWAY_BACKEND
+from pedrisk_sumo.batch.jobs import HIGHWAY
 from pedrisk_sumo.batch.runner import Evaluation
-from pedrisk_sumo.cli.run_sumo import (
-    EXIT_USAGE,
-    UsageError,
-    _Parser,
+from pedrisk_sumo.cli.common import (
+    BAD_INPUT,
+    Parser,
     add_run_arguments,
     default_out_root,
     plan_runs,
     run_plan,
+    usage_error,
+    versions,
 )
-from pedrisk_sumo.config import ConfigError, UnknownNameError
 from pedrisk_sumo.seeding import episode_seed
 
 PROG = "run_highway.py"
 
 
-def build_parser():
-    p = _Parser(prog=PROG, description=__doc__.splitlines()[0])
+def build_parser() -> Parser:
+    p = Parser(prog=PROG, description=__doc__.splitlines()[0])
     add_run_arguments(p, "results/highway/<scenario>/")
     p.add_argument(
         "--record",
@@ -47,50 +47,36 @@ def build_parser():
     return p
 
 
-def _versions() -> dict:
-    from importlib.metadata import PackageNotFoundError, version
-
-    out = {}
-    for key, dist in (("pedrisk_sumo", "pedrisk_sumo"), ("highway_env", "highway-env")):
-        try:
-            out[key] = version(dist)
-        except PackageNotFoundError:  # pragma: no cover - running from a source tree
-            out[key] = "unknown"
-    return out
-
-
 def main(argv: Sequence[str] | None = None) -> int:
-    from pedrisk_sumo.highway.record import RecordError, check_recording
+    from pedrisk_sumo.highway.video import RecordError, check_recording
 
     try:
         args = build_parser().parse_args(argv)
         plan = plan_runs(args)
         if args.record is not None:
             check_recording(args.record)
-    except (UsageError, ConfigError, UnknownNameError, RecordError) as exc:
-        print(f"{PROG}: error: {exc}", file=sys.stderr)
-        return EXIT_USAGE
+    except (*BAD_INPUT, RecordError) as exc:
+        return usage_error(PROG, exc)
 
     def evaluation(run, scenario: str, k: int) -> Evaluation:
-        return Evaluation(run, tuple(plan.names), args.episodes, args.seed, HIGHWAY_BACKEND)
+        return Evaluation(run, tuple(plan.names), args.episodes, args.seed, HIGHWAY)
 
     out_root = default_out_root(args, plan, Path("results") / "highway")
-    status = run_plan(PROG, args, plan, out_root, evaluation, _versions())
+    status = run_plan(PROG, args, plan, out_root, evaluation, versions(HIGHWAY))
     if args.record is None or status not in (0, 1):
         return status
     return max(status, _record(args, plan))
 
 
 def _record(args, plan) -> int:
-    from pedrisk_sumo.highway.record import RecordError, record_episode
+    from pedrisk_sumo.highway.video import RecordError, record_episode
 
     run = next(iter(plan.runs.values()))
     controller, seed = plan.names[0], episode_seed(args.seed, 0)
     try:
         result = record_episode(run.scenario, controller, seed, args.record, run.controller)
     except (RecordError, OSError) as exc:
-        print(f"{PROG}: error: recording failed: {exc}", file=sys.stderr)
-        return EXIT_USAGE
+        return usage_error(PROG, f"recording failed: {exc}")
     print(
         f"{PROG}: recorded {run.scenario.name}, {controller}, seed {seed} "
         f"({result.outcome}, {result.end_time:g} s) to {args.record}",

@@ -12,7 +12,11 @@ from pedrisk_sumo.controllers.base import (
     make_controller,
     register,
 )
-from pedrisk_sumo.controllers.config import ControllerConfig, load_controller_config
+from pedrisk_sumo.controllers.config import (
+    ControllerConfig,
+    as_controller_config,
+    load_controller_config,
+)
 from pedrisk_sumo.controllers.cruise import CruiseController
 from pedrisk_sumo.controllers.occlusion_aware import OcclusionAwareController
 
@@ -30,6 +34,7 @@ __all__ = [
     "Controller",
     "ControllerConfig",
     "OcclusionAwareController",
+    "as_controller_config",
     "load_controller_config",
     "CruiseController",
     "Decision",

@@ -10,8 +10,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
-from pedrisk_sumo.config import ConfigError, build, read_toml
+from pedrisk_sumo.config import ConfigError, build, coerce, read_toml
 from pedrisk_sumo.core.estimator import EstimatorParams
 from pedrisk_sumo.core.lqr import LqrParams
 from pedrisk_sumo.core.perception import SensorParams
@@ -112,3 +113,9 @@ def load_controller_config(path: str | Path) -> ControllerConfig:
         return build(ControllerConfig, data)
     except ConfigError as exc:
         raise ConfigError(f"{path.name}: {exc}") from None
+
+
+def as_controller_config(config: Any, where: str = "config") -> ControllerConfig:
+    """None (the defaults), a ControllerConfig, a mapping in the TOML layout or a
+    TOML path (strict: unknown keys are errors naming them)."""
+    return coerce(ControllerConfig, config, where, load=load_controller_config)

@@ -21,8 +21,8 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
-from pedrisk_sumo.config import build
-from pedrisk_sumo.controllers import ControllerConfig, Decision, load_controller_config
+from pedrisk_sumo.config import coerce
+from pedrisk_sumo.controllers import ControllerConfig, Decision, as_controller_config
 from pedrisk_sumo.core.record import COLLISION, FINISHED, TIMEOUT, EpisodeResult
 from pedrisk_sumo.core.snapshot import Snapshot
 from pedrisk_sumo.envs.observation import ObservationConfig, Observer, Reading
@@ -30,7 +30,7 @@ from pedrisk_sumo.envs.reward import RewardConfig, reward_terms
 from pedrisk_sumo.episode import Episode, World
 from pedrisk_sumo.metrics import episode_metrics
 from pedrisk_sumo.scenario.generator import generate
-from pedrisk_sumo.scenario.spec import ScenarioSpec, load_scenario
+from pedrisk_sumo.scenario.spec import ScenarioSpec, as_scenario
 from pedrisk_sumo.seeding import episode_seed
 
 #: The controller state recorded for an agent's steps (and its name in results).
@@ -38,17 +38,6 @@ AGENT = "agent"
 #: Base seeds drawn when the first reset has no seed are below this; any
 #: non-negative integer would do (``seeding.episode_seed`` takes them all).
 _BASE_SEED_MODULUS = 2**31
-
-
-def _config(cls: type, value: Any, where: str) -> Any:
-    """A config dataclass from None (defaults), an instance or a mapping (strict)."""
-    if value is None:
-        return cls()
-    if isinstance(value, cls):
-        return value
-    if isinstance(value, Mapping):
-        return build(cls, value, f"{where}.")
-    raise TypeError(f"{where}: expected a {cls.__name__}, a mapping or None, got {value!r}")
 
 
 class PedRiskEnv(gymnasium.Env):
@@ -121,15 +110,13 @@ class PedRiskEnv(gymnasium.Env):
         if render_mode is not None:
             raise ValueError(f"render_mode {render_mode!r}: this environment does not render")
         self.render_mode = None
-        self.scenario = scenario if isinstance(scenario, ScenarioSpec) else load_scenario(scenario)
-        if isinstance(controller_config, str | Path):
-            controller_config = load_controller_config(controller_config)
-        self.controller_config = _config(ControllerConfig, controller_config, "controller_config")
-        self.reward_config = _config(RewardConfig, reward, "reward")
+        self.scenario = as_scenario(scenario)
+        self.controller_config = as_controller_config(controller_config, "controller_config")
+        self.reward_config = coerce(RewardConfig, reward, "reward")
         self._observer = Observer(
             self.scenario,
             self.controller_config,
-            _config(ObservationConfig, observation, "observation"),
+            coerce(ObservationConfig, observation, "observation"),
         )
         a_max = self._observer.a_max
         self.action_space = spaces.Box(-a_max, a_max, shape=(1,), dtype=np.float32)

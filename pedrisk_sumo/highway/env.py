@@ -1,24 +1,29 @@
-"""The street scenario as a highway-env environment.
+"""The street scenario as a highway-env environment: road, actors, kinematics, rendering.
 
 :class:`PedRiskStreetEnv` is an :class:`~highway_env.envs.common.abstract.AbstractEnv`
-built the highway-env way: ``default_config``, ``_reset`` (road and actors),
-``_rewards`` / ``_reward``, ``_is_terminated``, ``_is_truncated``. The road is
-the scenario's street (parking lane, travel lane, parking lane); parked cars
-are solid obstacles, pedestrians walking road objects that can be hit; the ego
-is commanded by its longitudinal acceleration (``ContinuousAction``,
-longitudinal only). One environment step is one control step of the
-scenario (``simulation_frequency = policy_frequency = 1 / step_length_s``).
+built the highway-env way (``default_config``, ``_reset``: road and actors).
+The road is the scenario's street (parking lane, travel lane, parking lane);
+parked cars are solid obstacles, pedestrians road objects placed where they
+are told (:meth:`PedRiskStreetEnv.place_pedestrians`); the ego is commanded
+by its longitudinal acceleration (``ContinuousAction``, longitudinal only).
+One environment step is one control step of the scenario
+(``simulation_frequency = policy_frequency = 1 / step_length_s``).
+
+The episode is not the environment's: how the pedestrians walk, when the ego
+hits one, finishes or runs out of time, and what that is worth are the
+project's one loop's (:class:`pedrisk_sumo.episode.Episode`, over
+:class:`~pedrisk_sumo.highway.world.HighwayStreetWorld`), the same as on SUMO;
+``step`` here rewards nothing and never ends an episode. For a gymnasium
+environment with an episode and a reward: ``pedrisk_sumo:pedrisk-highway-v0``.
 
 The same scenario and seed give the same layout as on SUMO
-(:func:`~pedrisk_sumo.scenario.generator.generate`), and the pedestrians move by
-the same pure :class:`~pedrisk_sumo.scenario.pedestrians.PedestrianCrowd`.
-:meth:`PedRiskStreetEnv.snapshot` is the world as a controller sees it, in the
-SUMO adapter's network coordinates. Nothing is registered with gymnasium here.
+(:func:`~pedrisk_sumo.scenario.generator.generate`);
+:attr:`PedRiskStreetEnv.snapshot` is the world as a controller sees it, in
+the SUMO adapter's network coordinates. Nothing is registered with gymnasium here.
 """
 
 from __future__ import annotations
 
-import difflib
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -28,46 +33,29 @@ from highway_env.envs.common.abstract import AbstractEnv
 from highway_env.road.lane import LineType, StraightLane
 from highway_env.road.road import Road, RoadNetwork
 
-from pedrisk_sumo.config import ConfigError
+from pedrisk_sumo.config import ConfigError, check_keys
 from pedrisk_sumo.core.geometry import Footprint
 from pedrisk_sumo.core.perception import Perception
 from pedrisk_sumo.core.snapshot import EgoView, PedestrianView, Snapshot, VehicleView
-from pedrisk_sumo.episode import nearest_pedestrian
-from pedrisk_sumo.highway.objects import EgoVehicle, ParkedCar, Pedestrian
-from pedrisk_sumo.highway.street import (
+from pedrisk_sumo.highway.frames import (
     crosswalk_view,
     from_highway,
     network_xy,
     road_view,
     to_highway,
 )
+from pedrisk_sumo.highway.objects import EgoVehicle, ParkedCar, Pedestrian
 from pedrisk_sumo.scenario.generator import EpisodeLayout, generate
-from pedrisk_sumo.scenario.pedestrians import PedestrianCrowd, PedestrianPosition
-from pedrisk_sumo.scenario.spec import ScenarioSpec, load_scenario
+from pedrisk_sumo.scenario.pedestrians import PedestrianPosition
+from pedrisk_sumo.scenario.spec import ScenarioSpec, as_scenario
 
 EGO_ID = "ego"
 #: Bound of the commanded acceleration [m/s^2]: the limit the SUMO adapter
 #: gives its vehicle types (``_TYPE_ACCEL_LIMIT``), far above anything a
 #: controller commands, so that neither backend clips a command.
 ACCELERATION_LIMIT_MPS2 = 15.0
-#: The ego has left the street once its front is this close to the end [m]:
-#: SUMO's POSITION_EPS, with which SUMO lets a vehicle arrive
-#: (``MSVehicle::hasArrived``: position > arrival position - POSITION_EPS), so
-#: that both backends end an episode at the same step.
-ARRIVAL_TOLERANCE_M = 0.1
 #: Layout seeds drawn when reset() is given none: SUMO's seed range.
 _SEED_BOUND = 2**31 - 1
-
-#: Reward weights; chosen here: progress at the speed limit earns 1 per step
-#: (about 110 per sc2 episode), a collision costs more than a whole episode's
-#: progress, a pedestrian within RISK_GAP_M and jerk cost a little per step.
-DEFAULT_REWARD_WEIGHTS = {"progress": 1.0, "jerk": -0.1, "risk": -1.0, "collision": -200.0}
-#: Clearance to the nearest pedestrian below which the risk term grows
-#: linearly from 0 to 1 [m]; chosen here: about one body width and a step.
-RISK_GAP_M = 2.0
-#: Jerk that counts as a full unit of discomfort [m/s^3]; chosen here: the
-#: jerk of an emergency brake ramp (8 m/s^2 in about 0.8 s).
-JERK_REFERENCE_MPS3 = 10.0
 
 
 @dataclass(frozen=True)
@@ -80,27 +68,21 @@ class Annotation:
     target: str | None = None  #: pedestrian yielded to / braked for
 
 
-def resolve_scenario(scenario) -> ScenarioSpec:
-    """A spec from a spec, a shipped name or a TOML path."""
-    return scenario if isinstance(scenario, ScenarioSpec) else load_scenario(scenario)
-
-
 def _steps_per_second(spec: ScenarioSpec) -> float:
     return 1.0 / spec.simulation.step_length_s
 
 
 class PedRiskStreetEnv(AbstractEnv):
-    """The paper's street in highway-env: one episode of a scenario per reset.
+    """The paper's street in highway-env: one layout of a scenario per reset.
 
     ``reset(seed=s)`` lays out ``generate(spec, s)``;
     ``reset(options={"layout": layout})`` lays out a given layout (the
     :class:`~pedrisk_sumo.highway.world.HighwayStreetWorld` does that). The
     action is one number in [-1, 1] mapped linearly to
     [-ACCELERATION_LIMIT_MPS2, ACCELERATION_LIMIT_MPS2]; :meth:`action_for`
-    converts an acceleration. With ``move_pedestrians`` (the default) every
-    step first advances the pedestrians, exactly as
-    :func:`pedrisk_sumo.episode.drive` does; set it False when another loop
-    places them (:meth:`place_pedestrians`).
+    converts an acceleration. The pedestrians stand where the layout put them
+    until :meth:`place_pedestrians` moves them. ``step`` returns reward 0 and
+    never terminates or truncates (see the module docstring).
     """
 
     @classmethod
@@ -125,8 +107,6 @@ class PedRiskStreetEnv(AbstractEnv):
                 # step is one control step); other values are errors.
                 "simulation_frequency": None,
                 "policy_frequency": None,
-                "move_pedestrians": True,
-                "reward_weights": dict(DEFAULT_REWARD_WEIGHTS),
                 # The whole street in view: 96 m and both sidewalks (chosen here).
                 "screen_width": 1000,  #: [px]
                 "screen_height": 220,  #: [px]
@@ -139,22 +119,9 @@ class PedRiskStreetEnv(AbstractEnv):
     # -- configuration -------------------------------------------------------
     def configure(self, config: dict | None) -> None:
         """highway-env's configure, strict: unknown keys are errors."""
-        known = self.default_config()
-        for key in config or {}:
-            if key not in known:
-                close = difflib.get_close_matches(key, known, n=1)
-                hint = f"; did you mean {close[0]}?" if close else ""
-                raise ConfigError(f"{type(self).__name__} config: {key}: unknown key{hint}")
-        weights = (config or {}).get("reward_weights")
-        if weights is not None:
-            unknown = set(weights) - set(DEFAULT_REWARD_WEIGHTS)
-            if unknown:
-                raise ConfigError(
-                    f"reward_weights: unknown term(s) {', '.join(sorted(unknown))}; "
-                    f"valid: {', '.join(DEFAULT_REWARD_WEIGHTS)}"
-                )
+        check_keys(config or {}, self.default_config(), f"{type(self).__name__} config: ")
         super().configure(config)
-        self.spec = resolve_scenario(self.config["scenario"])
+        self.spec = as_scenario(self.config["scenario"])
         rate = _steps_per_second(self.spec)
         for key in ("simulation_frequency", "policy_frequency"):
             given = (config or {}).get(key)
@@ -164,7 +131,6 @@ class PedRiskStreetEnv(AbstractEnv):
                     f"{self.spec.name} (one env step is one control step), got {given!r}"
                 )
             self.config[key] = rate
-        self.config["reward_weights"] = {**DEFAULT_REWARD_WEIGHTS, **self.config["reward_weights"]}
 
     # -- episode set-up -------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -218,21 +184,12 @@ class PedRiskStreetEnv(AbstractEnv):
         )
         self.road.vehicles.append(ego)
         self.vehicle = ego
-        self.crowd = PedestrianCrowd(
-            layout.pedestrians,
-            street,
-            spec.pedestrians.trigger_min_ego_speed_mps,
-            spec.pedestrians.radius_m,
-        )
         radius = spec.pedestrians.radius_m
         self.pedestrians = {}
-        for p in self.crowd.positions():
+        for p in layout.pedestrians:
             xy = to_highway(*network_xy(street, p.s, p.l))
             self.pedestrians[p.id] = Pedestrian(self.road, p.id, xy, radius)
         self.road.objects.extend([*self.parked_cars, *self.pedestrians.values()])
-        self._previous_acceleration = 0.0
-        self._jerk = 0.0
-        self._progress = 0.0
         self.annotation: Annotation | None = None
         # Parked cars do not move: their views are made once per episode
         # (sorted by id, as SUMO lists its vehicles and persons).
@@ -327,66 +284,25 @@ class PedRiskStreetEnv(AbstractEnv):
         self.annotation = annotation
 
     def _simulate(self, action=None) -> None:
-        if self.config["move_pedestrians"]:
-            snap = self._snapshot
-            self.crowd.advance(
-                snap.time, self.dt, snap.ego.s, snap.ego.speed, snap.ego.footprint.length
-            )
-            self.place_pedestrians(self.crowd.positions())
-        s_before = self._snapshot.ego.s
         super()._simulate(action)
         self._snapshot = self._read_snapshot()
-        a = self._snapshot.ego.acceleration
-        self._jerk = (a - self._previous_acceleration) / self.dt
-        self._previous_acceleration = a
-        self._progress = self._snapshot.ego.s - s_before
 
-    # -- outcome -------------------------------------------------------------------
-    @property
-    def clearance(self) -> float:
-        """Clearance between the ego's outline and the nearest pedestrian's body [m]."""
-        return nearest_pedestrian(self._snapshot)[1]
-
-    @property
-    def collided(self) -> bool:
-        """A pedestrian hit by the project's rule (the ego's outline against the body)."""
-        return self.clearance < 0.0
-
-    @property
-    def finished(self) -> bool:
-        """The ego's front has reached the street's end (within SUMO's arrival tolerance)."""
-        return self._snapshot.ego.s > self._snapshot.road.end_s - ARRIVAL_TOLERANCE_M
-
-    def _rewards(self, action) -> dict[str, float]:
-        road = self._snapshot.road
-        return {
-            "progress": self._progress / (road.speed_limit * self.dt),
-            "jerk": min(abs(self._jerk) / JERK_REFERENCE_MPS3, 1.0),
-            "risk": float(np.clip(1.0 - self.clearance / RISK_GAP_M, 0.0, 1.0)),
-            "collision": float(self.collided or self.vehicle.crashed),
-        }
-
+    # -- what highway-env asks of an environment ---------------------------------
     def _reward(self, action) -> float:
-        weights = self.config["reward_weights"]
-        return float(sum(weights[k] * v for k, v in self._rewards(action).items()))
+        """No reward: the episode's reward is its loop's (``pedrisk-highway-v0``)."""
+        return 0.0
 
     def _is_terminated(self) -> bool:
-        return self.collided or self.vehicle.crashed or self.finished
+        """Never: the episode's end is its loop's (:class:`pedrisk_sumo.episode.Episode`)."""
+        return False
 
     def _is_truncated(self) -> bool:
-        return self.steps >= self.spec.simulation.max_steps
+        """Never: the time limit is the episode loop's."""
+        return False
 
     def _info(self, obs, action=None) -> dict:
         info = super()._info(obs, action)
-        info.update(
-            {
-                "seed": self.layout.seed,
-                "collision": self.collided,
-                "finished": self.finished,
-                "pedestrian_hit": any(p.hit for p in self.pedestrians.values()),
-                "s": self._snapshot.ego.s,
-            }
-        )
+        info.update({"seed": self.layout.seed, "s": self._snapshot.ego.s})
         return info
 
     # -- rendering -------------------------------------------------------------------

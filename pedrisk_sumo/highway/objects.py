@@ -9,7 +9,7 @@
   pure pedestrian model) and can be hit: not solid, so highway-env marks it
   ``hit`` instead of pushing the ego aside.
 
-All positions here are in highway-env's plane (see :mod:`pedrisk_sumo.highway.street`).
+All positions here are in highway-env's plane (see :mod:`pedrisk_sumo.highway.frames`).
 """
 
 from __future__ import annotations

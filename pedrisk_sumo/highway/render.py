@@ -27,8 +27,8 @@ from highway_env.vehicle.graphics import VehicleGraphics
 
 from pedrisk_sumo.core import fsm
 from pedrisk_sumo.core.perception import SensorParams, perceive
+from pedrisk_sumo.highway.frames import network_xy, to_highway
 from pedrisk_sumo.highway.objects import PEDESTRIAN_COLOR
-from pedrisk_sumo.highway.street import network_xy, to_highway
 
 #: Colours (RGB, RGBA with alpha); chosen here.
 SIDEWALK_COLOR = (175, 175, 165)

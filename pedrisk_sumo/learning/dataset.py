@@ -132,7 +132,7 @@ class SampleJob:
 
 def run_sample_job(job: SampleJob) -> Samples:
     """Collect one episode in this worker's SUMO session."""
-    from pedrisk_sumo.batch.jobs import worker_session
+    from pedrisk_sumo.batch.worker import worker_session
     from pedrisk_sumo.sumo.world import SumoStreetWorld
 
     world = SumoStreetWorld(worker_session("libsumo"), job.scenario)

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from pedrisk_sumo import paths
-from pedrisk_sumo.config import ConfigError, UnknownNameError, build, read_toml
+from pedrisk_sumo.config import ConfigError, UnknownNameError, build, coerce, read_toml
 from pedrisk_sumo.scenario.street import StreetGeometry
 
 
@@ -336,3 +336,8 @@ def load_scenario(name_or_path: str | Path) -> ScenarioSpec:
         return build(ScenarioSpec, data)
     except ConfigError as exc:
         raise ConfigError(f"{path.name}: {exc}") from None
+
+
+def as_scenario(scenario: ScenarioSpec | str | Path) -> ScenarioSpec:
+    """A spec from a spec, a shipped name (``"sc2"``) or a scenario TOML path."""
+    return coerce(ScenarioSpec, scenario, "scenario", load=load_scenario)

@@ -13,18 +13,15 @@ its acceleration by what the traffic allows (leaders, signals, right of way:
 
 from __future__ import annotations
 
-import os
-from collections.abc import Mapping
 from typing import Any
 
 from traci.step import StepListener
 
-from pedrisk_sumo.config import ConfigError, build
 from pedrisk_sumo.controllers import (
     Controller,
     ControllerConfig,
     Decision,
-    load_controller_config,
+    as_controller_config,
     make_controller,
 )
 from pedrisk_sumo.core.snapshot import Snapshot
@@ -64,25 +61,6 @@ class AttachError(ValueError):
     """attach_controller cannot attach: the message names the problem."""
 
 
-def controller_config(config: Any) -> ControllerConfig:
-    """None (defaults), a ControllerConfig, a mapping (the TOML layout) or a TOML path."""
-    if config is None:
-        return ControllerConfig()
-    if isinstance(config, ControllerConfig):
-        return config
-    if isinstance(config, Mapping):
-        try:
-            return build(ControllerConfig, config)
-        except ConfigError as exc:
-            raise ConfigError(f"config: {exc}") from None
-    if isinstance(config, str | os.PathLike):
-        return load_controller_config(config)
-    raise TypeError(
-        "config must be None, a ControllerConfig, a dict or a TOML path, "
-        f"not {type(config).__name__}"
-    )
-
-
 def attach_controller(
     conn: Any, ego_id: str, controller: str | Controller = "proposed", config: Any = None
 ) -> AttachedController:
@@ -114,7 +92,11 @@ def attach_controller(
             f"{_describe(conn)} has no {', '.join(missing)}"
         )
     own = getattr(controller, "config", None)
-    cfg = own if config is None and isinstance(own, ControllerConfig) else controller_config(config)
+    cfg = (
+        own
+        if config is None and isinstance(own, ControllerConfig)
+        else as_controller_config(config)
+    )
     if isinstance(controller, str):
         ctrl, name = make_controller(controller, cfg), controller
     elif callable(getattr(controller, "act", None)) and callable(

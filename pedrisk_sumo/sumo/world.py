@@ -15,8 +15,9 @@ position or through the travel lane's shape, never by plain-XML coordinates
 
 from __future__ import annotations
 
+import contextlib
 import math
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -311,3 +312,24 @@ class SumoStreetWorld:
         if EGO_ID in self._conn.simulation.getArrivedIDList():
             return None
         raise SumoSetupError("the ego disappeared from the simulation without arriving")
+
+
+@contextlib.contextmanager
+def open_street(
+    spec: ScenarioSpec,
+    *,
+    session: SumoSession | None = None,
+    backend: str = "libsumo",
+    sumo_args: Sequence[str] = (),
+    net_file: Path | None = None,
+) -> Iterator[SumoStreetWorld]:
+    """The street of ``spec`` in SUMO, for a ``with`` block: in ``session``, or
+    in a SUMO started here (``backend``) and closed at the end of the block
+    (a :data:`~pedrisk_sumo.episode.WorldFactory` once the keywords are bound)."""
+    own = session is None
+    session = session or SumoSession(backend)
+    try:
+        yield SumoStreetWorld(session, spec, sumo_args, net_file)
+    finally:
+        if own:
+            session.close()

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from pedrisk_sumo.batch.executors import InProcess
+from pedrisk_sumo.batch.executors import open_executor
 from pedrisk_sumo.batch.jobs import COLUMNS, JobOutcome, run_job
 from pedrisk_sumo.batch.overrides import RunConfig
 from pedrisk_sumo.batch.runner import Evaluation, evaluate
@@ -165,11 +165,8 @@ def _guarded(job):
 
 def test_one_failing_episode_is_recorded_and_the_run_goes_on(tmp_path):
     ev = Evaluation(RunConfig(load_scenario("sc1"), ControllerConfig()), ("b1",), 3, 0)
-    executor = InProcess()
-    try:
+    with open_executor(1) as executor:  # this process; its SUMO stopped at the end
         result = evaluate(ev, tmp_path, executor, job_fn=_guarded)
-    finally:
-        executor.close()
     assert result.errors == 1
     errors = (tmp_path / "errors.csv").read_text().splitlines()
     assert len(errors) == 2 and ",1," in errors[1] and "injected failure" in errors[1]

@@ -23,10 +23,11 @@ def test_reset_and_step_follow_gymnasium_and_highway_env():
     assert env.config["simulation_frequency"] == env.config["policy_frequency"] == 10.0
     obs, reward, terminated, truncated, info = env.step(env.action_for(0.0))
     assert obs.shape == env.observation_space.shape
-    assert isinstance(reward, float) and terminated is False and truncated is False
-    assert set(info["rewards"]) == {"progress", "jerk", "risk", "collision"}
-    assert info["rewards"]["progress"] == pytest.approx(1.0)  # one step at the speed limit
+    # the episode (its reward and end) is the loop's, not the environment's
+    assert reward == 0.0 and terminated is False and truncated is False
+    assert info["seed"] == 11 and info["s"] == env.snapshot.ego.s
     assert env.snapshot.time == pytest.approx(0.1)
+    assert env.snapshot.ego.s == pytest.approx(SC2.ego.start_s_m + SC2.ego.start_speed_mps * 0.1)
 
 
 def test_the_same_seed_gives_the_same_episode():
@@ -61,44 +62,40 @@ def test_parked_cars_and_pedestrians_are_road_objects_where_the_layout_put_them(
     assert all(v.footprint.y < snap.ego.footprint.y for v in right)
 
 
-def test_pedestrians_walk_by_the_crowd_model_when_the_env_moves_them():
+def test_pedestrians_stand_until_placed_and_move_where_they_are_placed():
     env = PedRiskStreetEnv({"scenario": "sc2"})
     env.reset(seed=5)
     before = {p.id: (p.x, p.y) for p in env.snapshot.pedestrians}
     for _ in range(20):
         env.step(env.action_for(0.0))
-    moved = [p for p in env.snapshot.pedestrians if (p.x, p.y) != before[p.id]]
-    walkers = [p for p in env.layout.pedestrians if not p.crosses]
-    assert len(moved) >= len(walkers) > 0  # sidewalk walkers walk from the first step
+    assert {p.id: (p.x, p.y) for p in env.snapshot.pedestrians} == before  # nobody walks
+    plan = env.layout.pedestrians[0]
+    env.place_pedestrians([PedestrianPosition(plan.id, plan.s + 0.14, plan.l)])
+    env.step(env.action_for(0.0))
+    (view,) = [p for p in env.snapshot.pedestrians if p.id == plan.id]
+    assert env.snapshot.road.path.project(view.x, view.y) == pytest.approx(
+        (plan.s + 0.14, plan.l)
+    )
+    assert (view.vx, view.vy) == pytest.approx((1.4, 0.0))  # 0.14 m in a 0.1 s step
+    with pytest.raises(ValueError, match="no pedestrian 'nobody'"):
+        env.place_pedestrians([PedestrianPosition("nobody", 10.0, 0.0)])
 
 
-def test_a_pedestrian_hit_terminates_the_episode():
-    env = PedRiskStreetEnv({"scenario": "sc2", "move_pedestrians": False})
+def test_the_environment_ends_no_episode_a_pedestrian_hit_included():
+    """Collisions, the finish and the time limit are the episode loop's
+    (tests/highway/test_world.py): the environment drives on."""
+    short = dataclasses.replace(
+        SC2, simulation=dataclasses.replace(SC2.simulation, time_limit_s=1.0)
+    )
+    env = PedRiskStreetEnv({"scenario": short})
     env.reset(seed=5)
     pid = env.layout.pedestrians[0].id
     front = env.snapshot.ego.s
     env.place_pedestrians([PedestrianPosition(pid, front + 0.4, 0.0)])  # 0.15 m ahead, in the lane
-    _, reward, terminated, truncated, info = env.step(env.action_for(0.0))
-    assert terminated and not truncated
-    assert info["collision"] and info["rewards"]["collision"] == 1.0 and reward < -100
-    assert info["pedestrian_hit"]  # highway-env's own collision check agrees
-
-
-def test_the_episode_is_truncated_at_the_time_limit():
-    short = dataclasses.replace(
-        SC2, simulation=dataclasses.replace(SC2.simulation, time_limit_s=12.0)
-    )
-    env = PedRiskStreetEnv({"scenario": short, "move_pedestrians": False})
-    env.reset(seed=5)
-    steps, truncated = 0, False
-    while env.snapshot.ego.speed > 0.0:  # brake to a stop, then wait
-        env.step(env.action_for(-5.0))
-        steps += 1
-    while not truncated:
-        _, _, terminated, truncated, _ = env.step(env.action_for(0.0))
-        steps += 1
-        assert not terminated
-    assert steps == short.simulation.max_steps == 120
+    for _ in range(2 * short.simulation.max_steps):
+        _, reward, terminated, truncated, _ = env.step(env.action_for(0.0))
+        assert (reward, terminated, truncated) == (0.0, False, False)
+    assert env.pedestrians[pid].hit  # highway-env's own rectangle test saw it
 
 
 def test_render_returns_an_rgb_image_of_the_street():
@@ -117,7 +114,7 @@ def test_render_returns_an_rgb_image_of_the_street():
     [
         ({"scenaro": "sc2"}, "did you mean scenario"),
         ({"simulation_frequency": 15}, "must be 1 / step_length_s"),
-        ({"reward_weights": {"speed": 1.0}}, "unknown term"),
+        ({"reward_weights": {"progress": 1.0}}, "reward_weights: unknown key"),
         ({"scenario": "sc9"}, "unknown scenario"),
     ],
 )

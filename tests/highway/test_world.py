@@ -6,8 +6,8 @@ import dataclasses
 import pytest
 
 from pedrisk_sumo.controllers import controller_names
-from pedrisk_sumo.core.record import COLLISION, FINISHED
-from pedrisk_sumo.episode import drive
+from pedrisk_sumo.core.record import COLLISION
+from pedrisk_sumo.episode import drive, run_episode
 from pedrisk_sumo.highway.world import HighwayStreetWorld, make_env, run_highway_episode
 from pedrisk_sumo.scenario.generator import SIDEWALK, PedestrianPlan, generate
 from pedrisk_sumo.scenario.spec import load_scenario
@@ -161,9 +161,18 @@ def test_a_pedestrian_in_the_lane_is_hit_by_a_blind_ego_at_the_same_step_as_on_s
 
 
 @pytest.mark.parametrize("name", controller_names())
-def test_every_controller_runs_unchanged_on_highway_env(name):
-    result = run_highway_episode("sc1", name, seed=2)
-    assert result.controller == name and result.outcome in (FINISHED, COLLISION, "timeout")
-    assert result.steps and result.n_pedestrians == len(
-        generate(load_scenario("sc1"), 2).pedestrians
+def test_every_controller_drives_the_same_episode_on_highway_env_as_on_sumo(name, libsumo_session):
+    """sc1, seed 3 (the cruise controller hits a crosser; the others finish):
+    the same outcome, end and state at every step, and the same track."""
+    sumo = run_episode("sc1", name, seed=3, session=libsumo_session)
+    assert sumo.outcome == (COLLISION if name == "cruise" else FINISHED)  # the premise
+    highway = run_highway_episode("sc1", name, seed=3)
+    assert highway.controller == name and (highway.outcome, highway.collided_with) == (
+        sumo.outcome,
+        sumo.collided_with,
+    )
+    assert highway.end_time == sumo.end_time and highway.n_pedestrians == sumo.n_pedestrians
+    assert [r.state for r in highway.steps] == [r.state for r in sumo.steps]
+    assert flat([k[:3] for k in track(highway)]) == pytest.approx(
+        flat([k[:3] for k in track(sumo)]), abs=1e-9
     )

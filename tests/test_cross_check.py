@@ -1,15 +1,13 @@
 """Cross-backend agreement: the same seeds on SUMO and highway-env.
 
 "Large majority" is taken as at least 80 % of the seeds (chosen here, before
-measuring). (Before two SUMO-adapter artefacts this check found were fixed,
-the FSM state sequences agreed on fewer than half of the sc2 seeds; see
-docs/highway.md.)
+measuring).
 """
 
 import pytest
 
 from pedrisk_sumo.core.record import FINISHED, EpisodeResult, StepRecord
-from pedrisk_sumo.highway.cross_check import Agreement, compare, compress, cross_check_seed
+from pedrisk_sumo.cross_check import Agreement, compare, compress, cross_check_seed
 from pedrisk_sumo.scenario.spec import load_scenario
 from pedrisk_sumo.seeding import episode_seed
 
@@ -46,11 +44,11 @@ def _check(spec, episodes, libsumo_session):
         cross_check_seed(spec, "proposed", episode_seed(0, i), libsumo_session)
         for i in range(episodes)
     ]
-    as_is = Agreement.of([p["as_is"] for p in pairs])
-    assert as_is.outcome >= LARGE_MAJORITY and as_is.collision >= LARGE_MAJORITY
-    assert as_is.sequence >= LARGE_MAJORITY and as_is.step >= LARGE_MAJORITY
-    assert as_is.highway_misplaced == 0  # highway-env shows every pedestrian where it was put
-    return as_is
+    agreement = Agreement.of(pairs)
+    assert agreement.outcome >= LARGE_MAJORITY and agreement.collision >= LARGE_MAJORITY
+    assert agreement.sequence >= LARGE_MAJORITY and agreement.step >= LARGE_MAJORITY
+    assert agreement.highway_misplaced == 0  # highway-env shows every pedestrian where it was put
+    return agreement
 
 
 def test_backends_agree_on_ten_sc1_seeds(libsumo_session):
@@ -59,9 +57,9 @@ def test_backends_agree_on_ten_sc1_seeds(libsumo_session):
 
 @pytest.mark.slow
 def test_backends_agree_on_a_hundred_sc2_seeds(libsumo_session):
-    as_is = _check(load_scenario("sc2"), 100, libsumo_session)
+    agreement = _check(load_scenario("sc2"), 100, libsumo_session)
     # What is left differs only where SUMO showed a pedestrian off its placed position.
-    assert as_is.sequence_differences_misplaced == round((1 - as_is.sequence) * 100)
+    assert agreement.sequence_differences_misplaced == round((1 - agreement.sequence) * 100)
 
 
 def test_cross_check_cli_writes_pairs_and_summary(tmp_path, capsys):
@@ -73,11 +71,11 @@ def test_cross_check_cli_writes_pairs_and_summary(tmp_path, capsys):
     out = tmp_path / "cc"
     assert main(["--scenario", "sc1", "--episodes", "2", "--workers", "1", "--out", str(out)]) == 0
     rows = list(csv.DictReader((out / "pairs.csv").read_text().splitlines()))
-    assert [r["comparison"] for r in rows] == ["as_is", "as_is"]
     assert [int(r["seed"]) for r in rows] == [episode_seed(0, 0), episode_seed(0, 1)]
+    assert [int(r["episode"]) for r in rows] == [0, 1]
     doc = json.loads((out / "summary.json").read_text())
-    assert set(doc["agreement"]) == {"as_is"} and doc["agreement"]["as_is"]["episodes"] == 2
-    assert "| as_is |" in capsys.readouterr().out
+    assert doc["agreement"]["episodes"] == 2
+    assert "| outcome | collision |" in capsys.readouterr().out
 
 
 @pytest.mark.parametrize(

@@ -14,28 +14,23 @@ model; :func:`compare` then says whether they agree on
 The one known source of difference is on the SUMO side: SUMO's moveToXY
 sometimes shows a sidewalk walker near the crosswalk's walking areas off the
 position it was given, for a step (a phantom walking speed);
-:class:`PlacementAudit` measures it (``*_misplacement_m``). Two others that
-this check found were fixed in the SUMO adapter (the first snapshot showed
-the pedestrians where SUMO inserted them, and the speed limit was
-netconvert's two-decimal 8.33 m/s); ``docs/highway.md`` has the numbers
-before and after.
+:class:`PlacementAudit` measures it (``*_misplacement_m``).
 """
 
 from __future__ import annotations
 
+import contextlib
+import functools
 import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from pedrisk_sumo.controllers import make_controller
 from pedrisk_sumo.core.record import EpisodeResult
 from pedrisk_sumo.core.snapshot import Snapshot
-from pedrisk_sumo.episode import drive
-from pedrisk_sumo.highway.env import PedRiskStreetEnv
-from pedrisk_sumo.highway.street import network_xy
-from pedrisk_sumo.highway.world import HighwayStreetWorld, make_env
-from pedrisk_sumo.scenario.generator import EpisodeLayout, generate
+from pedrisk_sumo.episode import WorldFactory, run
+from pedrisk_sumo.highway.frames import network_xy
+from pedrisk_sumo.scenario.generator import EpisodeLayout
 from pedrisk_sumo.scenario.spec import ScenarioSpec
 
 
@@ -213,46 +208,30 @@ class PlacementAudit:
         return snap
 
 
-def run_sumo(
-    spec: ScenarioSpec,
-    controller: str,
-    seed: int,
-    session,
+def run_audited(
+    spec: ScenarioSpec, controller: str, seed: int, world: WorldFactory
 ) -> tuple[EpisodeResult, float]:
-    """One episode on SUMO through ``session``: the result and the largest
+    """One episode in the world ``world`` opens: the result and the largest
     pedestrian misplacement [m]."""
-    from pedrisk_sumo.sumo.world import SumoStreetWorld
+    audits: list[PlacementAudit] = []
 
-    audit = PlacementAudit(SumoStreetWorld(session, spec))
-    result = drive(audit, generate(spec, seed), spec, make_controller(controller), controller)
-    return result, audit.max_error_m
+    @contextlib.contextmanager
+    def audited(spec: ScenarioSpec):
+        with world(spec) as opened:
+            audits.append(PlacementAudit(opened))
+            yield audits[-1]
 
-
-def run_highway(
-    spec: ScenarioSpec,
-    controller: str,
-    seed: int,
-    env: PedRiskStreetEnv | None = None,
-) -> tuple[EpisodeResult, float]:
-    """One episode on highway-env: the result and the largest pedestrian
-    misplacement [m]; ``env`` (from :func:`~pedrisk_sumo.highway.world.make_env`)
-    is reused when it fits."""
-    own = env is None or env.spec != spec
-    if own:
-        env = make_env(spec)
-    try:
-        audit = PlacementAudit(HighwayStreetWorld(env))
-        result = drive(audit, generate(spec, seed), spec, make_controller(controller), controller)
-        return result, audit.max_error_m
-    finally:
-        if own:
-            env.close()
+    result = run(spec, controller, seed, audited)
+    return result, audits[-1].max_error_m
 
 
-def cross_check_seed(
-    spec: ScenarioSpec, controller: str, seed: int, session
-) -> dict[str, PairComparison]:
-    """Run one seed on both backends and compare: ``{"as_is": comparison}``."""
-    sumo, sumo_err = run_sumo(spec, controller, seed, session)
-    highway, highway_err = run_highway(spec, controller, seed)
-    return {"as_is": compare(sumo, highway, sumo_err, highway_err)}
+def cross_check_seed(spec: ScenarioSpec, controller: str, seed: int, session) -> PairComparison:
+    """Run one seed on SUMO (in ``session``) and on highway-env and compare."""
+    from pedrisk_sumo.highway.world import open_highway
+    from pedrisk_sumo.sumo.world import open_street
+
+    sumo, sumo_err = run_audited(
+        spec, controller, seed, functools.partial(open_street, session=session)
+    )
+    highway, highway_err = run_audited(spec, controller, seed, open_highway)
+    return compare(sumo, highway, sumo_err, highway_err)
