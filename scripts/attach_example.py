@@ -17,35 +17,29 @@ Exit status: 0 the ego arrived, 1 it did not within --max-steps, 2 bad input.
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import sys
 
-from pedrisk_sumo.config import ConfigError, UnknownNameError
-from pedrisk_sumo.controllers import make_controller
-from pedrisk_sumo.sumo.attach import controller_config
+from pedrisk_sumo.cli.common import BAD_INPUT, Parser, UsageError, int_at_least, usage_error
+from pedrisk_sumo.controllers import as_controller_config, make_controller
 from pedrisk_sumo.sumo.examples import EXAMPLES, ExampleResult, example, run_example
 from pedrisk_sumo.sumo.session import BACKENDS, SumoSession
 
-
-class UsageError(Exception):
-    """Bad command-line input: one line on stderr, exit status 2."""
+PROG = "attach_example.py"
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # one line, not usage + error
-        raise UsageError(message)
-
-
-def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="attach_example.py", description=__doc__.splitlines()[0])
+def build_parser() -> Parser:
+    p = Parser(prog=PROG, description=__doc__.splitlines()[0])
     p.add_argument("--net", default="grid", help=f"one of {', '.join(sorted(EXAMPLES))}")
     p.add_argument("--backend", default="libsumo", help=f"one of {', '.join(BACKENDS)}")
     p.add_argument("--controller", default="proposed", help="a registered controller name")
     p.add_argument("--config", default=None, help="controller TOML file (strict)")
-    p.add_argument("--seed", type=int, default=0, help="SUMO's seed (default 0)")
+    p.add_argument("--seed", type=int_at_least(0), default=0, help="SUMO's seed (default 0)")
     p.add_argument(
-        "--max-steps", type=int, default=None, help="give up this many steps after departure"
+        "--max-steps",
+        type=int_at_least(1),
+        default=None,
+        help="give up this many steps after departure",
     )
     p.add_argument("--quiet", action="store_true", help="the summary only")
     return p
@@ -110,12 +104,9 @@ def main(argv: list[str] | None = None) -> int:
         make_controller(args.controller)  # an unknown name lists the valid ones
         if args.backend not in BACKENDS:
             raise UsageError(f"--backend: unknown {args.backend!r}; valid: {', '.join(BACKENDS)}")
-        if (args.max_steps is not None and args.max_steps < 1) or args.seed < 0:
-            raise UsageError("--max-steps must be at least 1 and --seed non-negative")
-        config = controller_config(args.config)  # None: the defaults
-    except (UsageError, ConfigError, UnknownNameError) as exc:
-        print(f"attach_example.py: error: {exc}", file=sys.stderr)
-        return 2
+        config = as_controller_config(args.config, "--config")  # None: the defaults
+    except BAD_INPUT as exc:
+        return usage_error(PROG, exc)
     if args.max_steps is not None:
         ex = dataclasses.replace(ex, max_steps=args.max_steps)
     with SumoSession(args.backend) as session:

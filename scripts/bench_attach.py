@@ -17,13 +17,12 @@ Exit status: 0, or 2 on bad input. Nothing here asserts a time.
 
 from __future__ import annotations
 
-import argparse
 import subprocess
 import sys
 import time
 from pathlib import Path
 
-from pedrisk_sumo.config import UnknownNameError
+from pedrisk_sumo.cli.common import BAD_INPUT, Parser, int_at_least, usage_error
 from pedrisk_sumo.controllers import ControllerConfig
 from pedrisk_sumo.core.lqr import gains
 from pedrisk_sumo.sumo.examples import EXAMPLES, example, run_example
@@ -47,10 +46,7 @@ with SumoSession({backend!r}) as session:
 """
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:
-        print(f"bench_attach.py: error: {message}", file=sys.stderr)
-        raise SystemExit(2)
+PROG = "bench_attach.py"
 
 
 DRIVERS = ("sumo", "cruise", "proposed")
@@ -118,24 +114,23 @@ def big_net_attach_ms(net: Path, backend: str) -> tuple[float, int]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = _Parser(prog="bench_attach.py", description=__doc__.splitlines()[0])
+    p = Parser(prog=PROG, description=__doc__.splitlines()[0])
     p.add_argument("--net", default="hersfeld", help=f"one of {', '.join(sorted(EXAMPLES))}")
-    p.add_argument("--backend", action="append", help=f"of {', '.join(BACKENDS)} (default both)")
-    p.add_argument("--repeat", type=int, default=3, help="runs per driver (the fastest counts)")
+    p.add_argument(
+        "--backend", action="append", choices=BACKENDS, help="libsumo or traci (default both)"
+    )
+    p.add_argument(
+        "--repeat", type=int_at_least(1), default=3, help="runs per driver (the fastest counts)"
+    )
     p.add_argument("--big-net", type=Path, default=None, help="a .net.xml to time attaching on")
-    args = p.parse_args(argv)
-    backends = args.backend or list(BACKENDS)
     try:
+        args = p.parse_args(argv)
         example(args.net)
-        if any(b not in BACKENDS for b in backends):
-            raise UnknownNameError(f"--backend: valid: {', '.join(BACKENDS)}")
-        if args.repeat < 1:
-            raise UnknownNameError("--repeat must be at least 1")
         if args.big_net is not None:
             check_net_file(args.big_net)
-    except (UnknownNameError, NetFileError) as exc:
-        print(f"bench_attach.py: error: {exc}", file=sys.stderr)
-        return 2
+    except (*BAD_INPUT, NetFileError) as exc:
+        return usage_error(PROG, exc)
+    backends = args.backend or list(BACKENDS)
     rows = {b: bench_steps(args.net, b, args.repeat) for b in backends}
     print(f"net {args.net}, fastest of {args.repeat} runs, ms per step over the ego's trip")
     print(

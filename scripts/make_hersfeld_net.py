@@ -22,7 +22,6 @@ Usage: ``make_hersfeld_net.py OSM_FILE [--out DIR]`` (exit status 2 on bad input
 
 from __future__ import annotations
 
-import argparse
 import gzip
 import re
 import subprocess
@@ -35,9 +34,11 @@ import numpy as np
 import sumolib
 
 from pedrisk_sumo import paths
+from pedrisk_sumo.cli.common import Parser, UsageError, usage_error
 from pedrisk_sumo.sumo.binaries import binary
 from pedrisk_sumo.sumo.net import HERSFELD_NETCONVERT_OPTIONS, HERSFELD_SOURCES
 
+PROG = "make_hersfeld_net.py"
 #: (west, south, east, north) [degrees]: the south-west of Bad Hersfeld's
 #: town-centre ring (Vitalisstrasse, Nachtigallenstrasse, Hainstrasse), about
 #: 850 m x 800 m; chosen here: a 1 km route through seven signals.
@@ -93,10 +94,6 @@ PERSONS_AT_START = 3
 PERSON_PERIOD_S = 120.0
 MIN_WALK_M = 250.0  #: [m]; chosen here: walks that cross the district
 DEMAND_END_S = 600.0  #: [s]: longer than any run of the example
-
-
-class UsageError(Exception):
-    """Bad command-line input."""
 
 
 def crop(source: Path, box: tuple[float, float, float, float]) -> ET.Element:
@@ -283,15 +280,17 @@ def demand(net_file: Path, out: Path, seed: int = SEED) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="make_hersfeld_net.py", description=__doc__.splitlines()[0])
+    p = Parser(prog=PROG, description=__doc__.splitlines()[0])
     p.add_argument(
         "osm", type=Path, help="osm_bbox.osm.xml(.gz) of DLR-TS/sumo-scenarios/BadHersfeld"
     )
     p.add_argument("--out", type=Path, default=paths.nets_dir() / "hersfeld")
-    args = p.parse_args(argv)
-    if not args.osm.is_file():
-        print(f"make_hersfeld_net.py: error: {args.osm}: no such file", file=sys.stderr)
-        return 2
+    try:
+        args = p.parse_args(argv)
+        if not args.osm.is_file():
+            raise UsageError(f"{args.osm}: no such file")
+    except UsageError as exc:
+        return usage_error(PROG, exc)
     args.out.mkdir(parents=True, exist_ok=True)
     net = convert(crop(args.osm, BOX), args.out)
     demand(net, args.out / "hersfeld.rou.xml")

@@ -73,9 +73,7 @@ def test_pedestrians_stand_until_placed_and_move_where_they_are_placed():
     env.place_pedestrians([PedestrianPosition(plan.id, plan.s + 0.14, plan.l)])
     env.step(env.action_for(0.0))
     (view,) = [p for p in env.snapshot.pedestrians if p.id == plan.id]
-    assert env.snapshot.road.path.project(view.x, view.y) == pytest.approx(
-        (plan.s + 0.14, plan.l)
-    )
+    assert env.snapshot.road.path.project(view.x, view.y) == pytest.approx((plan.s + 0.14, plan.l))
     assert (view.vx, view.vy) == pytest.approx((1.4, 0.0))  # 0.14 m in a 0.1 s step
     with pytest.raises(ValueError, match="no pedestrian 'nobody'"):
         env.place_pedestrians([PedestrianPosition("nobody", 10.0, 0.0)])

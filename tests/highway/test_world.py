@@ -6,7 +6,7 @@ import dataclasses
 import pytest
 
 from pedrisk_sumo.controllers import controller_names
-from pedrisk_sumo.core.record import COLLISION
+from pedrisk_sumo.core.record import COLLISION, FINISHED
 from pedrisk_sumo.episode import drive, run_episode
 from pedrisk_sumo.highway.world import HighwayStreetWorld, make_env, run_highway_episode
 from pedrisk_sumo.scenario.generator import SIDEWALK, PedestrianPlan, generate
