@@ -5,10 +5,12 @@ import sys
 import zipfile
 from pathlib import Path
 
+from pedrisk_sumo.episode import run_episode
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def test_wheel_ships_nets_and_scenarios_and_runs_outside_the_repo(tmp_path):
+def test_wheel_ships_nets_and_scenarios_and_runs_outside_the_repo(tmp_path, libsumo_session):
     build = subprocess.run(
         [
             sys.executable,
@@ -42,7 +44,7 @@ def test_wheel_ships_nets_and_scenarios_and_runs_outside_the_repo(tmp_path):
         "import pedrisk_sumo, pedrisk_sumo.paths as p;"
         "from pedrisk_sumo.episode import run_episode;"
         "r = run_episode('sc1', 'cruise', 3);"
-        "print(p.nets_dir(), p.scenarios_dir(), r.outcome)"
+        "print(p.nets_dir(), p.scenarios_dir(), r.outcome, r.end_time)"
     )
     out = subprocess.run(
         [sys.executable, "-c", code],
@@ -56,6 +58,8 @@ def test_wheel_ships_nets_and_scenarios_and_runs_outside_the_repo(tmp_path):
         },
     )
     assert out.returncode == 0, out.stderr
-    nets, scenarios, outcome = out.stdout.split()
+    nets, scenarios, outcome, end_time = out.stdout.split()
     assert nets.startswith(str(site)) and scenarios.startswith(str(site))
-    assert outcome in ("finished", "collision", "timeout")
+    # the installed wheel drives the episode the source tree drives
+    here = run_episode("sc1", "cruise", 3, session=libsumo_session)
+    assert (outcome, float(end_time)) == (here.outcome, here.end_time)

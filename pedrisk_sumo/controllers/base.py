@@ -59,8 +59,3 @@ def make_controller(name: str, config: Any = None) -> Controller:
             f"unknown controller {name!r}; valid: {', '.join(controller_names())}"
         ) from None
     return factory(config)
-
-
-def registry() -> Mapping[str, Factory]:
-    """A read-only view of the registry."""
-    return dict(_REGISTRY)

@@ -1,8 +1,8 @@
 """The fast perception's ray casting as one compiled pass (numba).
 
-The same algorithm, step for step, as the numpy code in
-:mod:`pedrisk_sumo.core.perception` (``_Occluders``, ``seen_by_rays`` and the
-kerb samples): vehicles culled to those in range and ahead of the sensor, rays
+The same algorithm, step for step, as the numpy code of
+:mod:`pedrisk_sumo.core.occluders` (``Occluders``, ``seen_by_rays``) and of
+:mod:`pedrisk_sumo.core.perception` (the culling, the kerb samples): vehicles culled to those in range and ahead of the sensor, rays
 cast at the angles where visibility can change, the kerb samples tested
 segment by segment, all in scalar loops instead of some 100 small numpy calls
 (500 us per step on the street of sc3; this pass takes some 20). The numpy code
@@ -28,9 +28,9 @@ import numpy as np
 from pedrisk_sumo.core.jit import jit as _jit
 
 _TWO_PI = 2.0 * math.pi
-#: [m], [rad]: the rounding allowance of the cast geometry (perception.py's ``tol``).
+#: [m], [rad]: the rounding allowance of the cast geometry (occluders.CAST_TOLERANCE).
 _TOL = 1e-9
-#: [rad]: the slack of a ray's angle against a rectangle's interval (perception.py's pairs()).
+#: [rad]: the slack of a ray's angle against a rectangle's interval (occluders.ANGLE_SLACK_RAD).
 _PAIR_SLACK = 1e-9
 #: [rad]: angles this close to an interval's end are decided exactly as numpy
 #: decides them; chosen here: far above the rounding of a wrap (1e-15 rad).
@@ -44,7 +44,7 @@ def _unwrap(angle, around):
 
 @_jit
 def _prepare(x, y, c, s, heading, corners):
-    """_Occluders.__init__: sensor-relative corners, the slab frames, angular intervals."""
+    """Occluders.__init__: sensor-relative corners, the slab frames, angular intervals."""
     m = corners.shape[0]
     rel = np.empty((m, 4, 2))
     u = np.empty((m, 2, 2))
@@ -111,9 +111,9 @@ def _slab(dx, dy, u, o, j):
 
 @_jit
 def _in_interval(phi, mid, lo, hi, j):
-    """Whether angle phi is within rectangle j's interval (perception.py's
-    pairs()). Decided first without the remainder (a slow call), by a wrap that
-    is within rounding (1e-15 rad) of perception's unwrap; only an angle within
+    """Whether angle phi is within rectangle j's interval (Occluders.rays_within).
+    Decided first without the remainder (a slow call), by a wrap that
+    is within rounding (1e-15 rad) of Occluders.unwrap; only an angle within
     _NEAR of an end is decided by the unwrap itself, as numpy decides it."""
     delta = phi - mid[j]
     if delta >= math.pi:
@@ -132,7 +132,7 @@ def _in_interval(phi, mid, lo, hi, j):
 
 @_jit
 def _depth(theta, skip, heading, u, o, mid, lo, hi):
-    """_Occluders.depth: (distance, rectangle) of the first rectangle along each ray."""
+    """Occluders.first_hits: (distance, rectangle) of the first rectangle along each ray."""
     n, m = theta.shape[0], mid.shape[0]
     first_dist = np.full(n, np.inf)
     first = np.full(n, -1, dtype=np.int64)
@@ -152,7 +152,7 @@ def _depth(theta, skip, heading, u, o, mid, lo, hi):
 @_jit
 def _edge_circle_angles(rel, j, cx, cy, radius, c, s, out, count):
     """Append to ``out`` the angles (from the heading) where the edges of
-    rectangle j cross the circle (centre, radius); as _edge_circle_points."""
+    rectangle j cross the circle (centre, radius); as occluders.edge_circle_points."""
     for sign in (-1.0, 1.0):
         for q in range(4):
             ax, ay = rel[j, q, 0], rel[j, q, 1]
@@ -233,7 +233,7 @@ def cast(x, y, heading, r, half, cull_behind, occlusion, corners, px, py, radius
 
     rel, u, o, mid, lo, hi, lo_i, hi_i, dist = _prepare(x, y, c, s, heading, corners[idx])
 
-    # kerb samples behind a vehicle (_Occluders.hidden: the segment from the sensor crosses it)
+    # kerb samples behind a vehicle (Occluders.hidden: the segment from the sensor crosses it)
     for side in range(2):
         for i in range(n_kerb):
             if kerb_hidden[side, i]:
@@ -306,7 +306,7 @@ def cast(x, y, heading, r, half, cull_behind, occlusion, corners, px, py, radius
             theta[k] = p_hi[i]
             k += 1
     start = k
-    for i in range(n_ped):  # _circle_edge_angles: discs that reach a rectangle's circumcircle
+    for i in range(n_ped):  # circle_edge_angles: discs that reach a rectangle's circumcircle
         if not p_ok[i]:
             continue
         cx, cy = px[i] - x, py[i] - y

@@ -86,20 +86,11 @@ class RiskZones:
 
     d_stop_min: float
     d_stop_comfort: float
-    d_stop_comfort_min: float
     r_visible: float
 
     @staticmethod
     def at(v: float, p: ZoneParams, t_reaction: float, r_visible: float) -> RiskZones:
+        """The zones at speed ``v`` [m/s] with reaction time ``t_reaction`` [s]."""
         d_min = stopping_distance(v, p.a_max_mps2, p.t_ramp_min_s, t_reaction)
         d_comfort = stopping_distance(v, p.a_comfort_mps2, p.t_ramp_comfort_s, t_reaction)
-        # the shortest comfortable stop: comfortable deceleration, fastest ramp
-        d_comfort_min = stopping_distance(v, p.a_comfort_mps2, p.t_ramp_min_s, t_reaction)
-        return RiskZones(d_min, d_comfort, d_comfort_min, r_visible)
-
-    def zone(self, d: float) -> str:
-        if d <= self.d_stop_min:
-            return "danger"
-        if d <= self.d_stop_comfort:
-            return "discomfort"
-        return "safety"
+        return RiskZones(d_min, d_comfort, r_visible)

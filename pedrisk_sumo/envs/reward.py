@@ -18,8 +18,9 @@ class RewardConfig:
     #: Per second and m/s above the speed limit [1/m]; chosen here: 1 m/s too
     #: fast costs ten times the progress it gains, so the limit is never worth breaking.
     speeding_per_mps_s: float = 1.0
-    #: Speeds this far above the limit are not speeding [m/s]; chosen here:
-    #: netconvert writes the limit to 0.01 m/s (8.33 for 30 km/h, the ego's start speed).
+    #: Speeds this far above the limit are not speeding [m/s]; chosen here: a
+    #: centimetre per second, below what a speedometer shows and far above float
+    #: rounding, so only real speeding costs.
     speeding_tolerance_mps: float = 0.01
     #: Per second and (m/s^2)^2 of acceleration [s^3/m^2]; chosen here: a 4 s
     #: stop at the comfortable 2 m/s^2 costs 0.32, about three metres of progress.

@@ -63,7 +63,8 @@ class Annotation:
     """What the renderer draws on top of the street for the current step."""
 
     state: str | None = None  #: the controller's FSM state
-    perception: Perception | None = None  #: the visibility polygon to draw (None: computed)
+    #: What the controller perceived, drawn (None: nothing; it perceives nothing)
+    perception: Perception | None = None
     diagnostics: dict = field(default_factory=dict)  #: Decision.diagnostics (risk, zones)
     target: str | None = None  #: pedestrian yielded to / braked for
 

@@ -2,8 +2,8 @@
 
 :class:`StreetViewer` is highway-env's :class:`~highway_env.envs.common.graphics.EnvViewer`
 with a fixed window on the whole street and its own drawing order: road and
-lanes (highway-env's), sidewalks and the crosswalk, the visibility polygon
-(:func:`pedrisk_sumo.core.perception.perceive`), the risk zones ahead of the
+lanes (highway-env's), sidewalks and the crosswalk, what the controller perceived
+(its ``Annotation``; a plain render: the default sensor's), the risk zones ahead of the
 ego coloured by their risk, the parked cars and the ego (highway-env's vehicle
 graphics), the pedestrians as discs, and a line of text (time, speed, FSM
 state, risks). Everything is drawn through the viewer's
@@ -77,10 +77,12 @@ class StreetViewer(EnvViewer):
         RoadGraphics.display(env.road, surface)
         self._draw_street(surface)
         annotation = env.annotation
-        perception = annotation.perception if annotation is not None else None
-        if perception is None:
+        if annotation is None:  # a plain render: the default sensor's view
             perception = perceive(env.snapshot, self._sensor)
-        self._draw_polygon(surface, perception.visible, VISIBLE_COLOR)
+        else:  # what the controller perceived (None: it perceives nothing)
+            perception = annotation.perception
+        if perception is not None:
+            self._draw_polygon(surface, perception.visible, VISIBLE_COLOR)
         if annotation is not None:
             self._draw_zones(surface, annotation)
         for car in env.parked_cars:

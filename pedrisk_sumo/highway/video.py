@@ -1,10 +1,12 @@
 """Record one episode on highway-env as a GIF (Pillow) or an MP4 (imageio-ffmpeg).
 
-The controller drives through :func:`pedrisk_sumo.episode.drive` unchanged;
-after every step the viewer draws the street with the visibility polygon of
-the controller's sensor and the controller's FSM state and risk zones on top
-(:mod:`pedrisk_sumo.highway.render`). One frame per control step, played in
-real time.
+The controller drives through :func:`pedrisk_sumo.episode.drive` unchanged.
+At every decision the viewer draws the street as the controller decided on
+it, with what the controller perceived then on top (its ``last_perception``:
+the delayed, occluded view of the occlusion-aware controllers, the oracle's
+full one; nothing for a controller that perceives nothing), its FSM state and
+its risk zones (:mod:`pedrisk_sumo.highway.render`); a last frame shows the
+end. One frame per control step, played in real time.
 """
 
 from __future__ import annotations
@@ -16,13 +18,13 @@ from pathlib import Path
 import numpy as np
 
 from pedrisk_sumo.controllers import ControllerConfig, Decision, make_controller
-from pedrisk_sumo.core.perception import perceive
+from pedrisk_sumo.core.perception import Perception
 from pedrisk_sumo.core.record import EpisodeResult
 from pedrisk_sumo.core.snapshot import Snapshot
 from pedrisk_sumo.episode import drive
 from pedrisk_sumo.highway.env import Annotation
 from pedrisk_sumo.highway.world import HighwayStreetWorld, make_env
-from pedrisk_sumo.scenario.generator import EpisodeLayout, generate
+from pedrisk_sumo.scenario.generator import generate
 from pedrisk_sumo.scenario.spec import ScenarioSpec
 
 FORMATS = (".gif", ".mp4")
@@ -59,37 +61,36 @@ class _Observed:
         self.last = self.inner.act(snapshot)
         return self.last
 
+    @property
+    def perception(self) -> Perception | None:
+        """What the controller perceived for its last decision (None: it perceives nothing)."""
+        return getattr(self.inner, "last_perception", None)
+
 
 class _FilmedWorld(HighwayStreetWorld):
-    """The world adapter, rendering a frame after the reset and after every step."""
+    """The world adapter, rendering a frame at every decision (:meth:`apply`
+    comes right after the controller decided on the world as it is)."""
 
-    def __init__(self, env, controller: _Observed, sensor) -> None:
+    def __init__(self, env, controller: _Observed) -> None:
         super().__init__(env)
-        self.controller, self.sensor = controller, sensor
+        self.controller = controller
         self.frames: list[np.ndarray] = []
 
-    def _film(self) -> None:
+    def film(self) -> None:
         d = self.controller.last
-        perception = perceive(self.env.snapshot, self.sensor)
         self.env.annotate(
             Annotation(
                 state=d.state if d else None,
-                perception=perception,
+                perception=self.controller.perception,
                 diagnostics=dict(d.diagnostics) if d else {},
                 target=d.target if d else None,
             )
         )
         self.frames.append(self.env.render())
 
-    def reset(self, layout: EpisodeLayout) -> Snapshot:
-        snap = super().reset(layout)
-        self._film()
-        return snap
-
-    def step(self) -> Snapshot | None:
-        snap = super().step()
-        self._film()  # the last frame shows the ego leaving, too
-        return snap
+    def apply(self, acceleration: float) -> None:
+        self.film()
+        super().apply(acceleration)
 
 
 def record_episode(
@@ -101,12 +102,12 @@ def record_episode(
 ) -> EpisodeResult:
     """Drive one episode with the overlay and write it to ``path`` (.gif or .mp4)."""
     check_recording(path)
-    config = config or ControllerConfig()
     observed = _Observed(make_controller(controller, config))
     env = make_env(spec, render_mode="rgb_array")
     try:
-        world = _FilmedWorld(env, observed, config.sensor)
+        world = _FilmedWorld(env, observed)
         result = drive(world, generate(spec, seed), spec, observed, controller)
+        world.film()  # the end: the ego leaving, stopped, or at the time limit
     finally:
         env.close()
     write_frames(path, world.frames, 1.0 / spec.simulation.step_length_s)

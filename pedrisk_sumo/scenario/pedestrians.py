@@ -90,8 +90,6 @@ class PedestrianCrowd:
         self._s = [p.s for p in plans]
         self._l = [p.l for p in plans]
         self._started = [False] * len(plans)
-        #: simulation time at which each crosser started (None while waiting)
-        self.start_times: list[float | None] = [None] * len(plans)
         self._step_outs: list[StepOut] = []
 
     @property
@@ -122,7 +120,6 @@ class PedestrianCrowd:
                 ahead = plan.s - ego_front_s
                 if START_RULES[plan.timing](plan, ahead, ego_speed, self._min_ego_speed):
                     self._started[i] = True
-                    self.start_times[i] = time
                     self._step_outs.append(
                         StepOut(
                             pedestrian=plan.id,

@@ -8,29 +8,29 @@ import subprocess
 from functools import cache
 from pathlib import Path
 
+import sumolib
+
 
 class SumoNotFoundError(RuntimeError):
     """A SUMO binary is missing."""
 
 
 def binary(name: str) -> str:
-    """Path of SUMO binary ``name``: the eclipse-sumo wheel's, else $SUMO_HOME's, else PATH."""
-    candidates = []
+    """Path of SUMO binary ``name`` as ``sumolib.checkBinary`` finds it ($<NAME>_BINARY,
+    then the eclipse-sumo wheel's, then $SUMO_HOME's), else on PATH."""
+    wheel_bin = None
     try:
         import sumo  # the eclipse-sumo wheel
 
-        candidates.append(Path(sumo.SUMO_HOME) / "bin" / name)
+        wheel_bin = str(Path(sumo.SUMO_HOME) / "bin")
     except ImportError:
         pass
-    if os.environ.get("SUMO_HOME"):
-        candidates.append(Path(os.environ["SUMO_HOME"]) / "bin" / name)
-    for path in candidates:
-        if path.is_file() and os.access(path, os.X_OK):
-            return str(path)
-    found = shutil.which(name)
-    if found:
-        return found
-    raise SumoNotFoundError(f"SUMO binary {name!r} not found; install the eclipse-sumo package")
+    found = sumolib.checkBinary(name, wheel_bin)
+    if found == name:  # checkBinary's answer when it found nothing
+        found = shutil.which(name)
+    if not found or not os.access(found, os.X_OK):
+        raise SumoNotFoundError(f"SUMO binary {name!r} not found; install the eclipse-sumo package")
+    return found
 
 
 @cache

@@ -49,6 +49,7 @@ from collections.abc import Iterable
 from typing import Any, Protocol
 
 import traci.constants as tc
+from sumolib.geomhelper import fromNaviDegree  # navigational degrees to radians ccw from +x
 
 from pedrisk_sumo.core.geometry import Footprint
 from pedrisk_sumo.core.snapshot import (
@@ -59,7 +60,6 @@ from pedrisk_sumo.core.snapshot import (
     Snapshot,
     VehicleView,
 )
-from pedrisk_sumo.sumo.route_view import navigation_to_heading
 from pedrisk_sumo.sumo.route_window import RouteWindow
 from pedrisk_sumo.sumo.subscriptions import (
     EGO_POSE_VARS,
@@ -86,8 +86,8 @@ PERSON_READ_MARGIN_M = 5.0
 SPEED_MISMATCH_MPS = 0.5
 
 #: A person's displacement faster than this over a step is SUMO re-placing it,
-#: not a walk [m/s]: its velocity keeps its last value. Chosen here (as the
-#: street adapter's, issue 11): above a sprinting adult (7-10 m/s); SUMO shows
+#: not a walk [m/s]: its velocity keeps its last value. Chosen here:
+#: above a sprinting adult (7-10 m/s); SUMO shows
 #: a person moved with moveToXY on a walking area up to 2 m off for a moment,
 #: and the jump back reads as 15-22 m/s.
 PLAUSIBLE_PED_SPEED_MPS = 10.0
@@ -250,7 +250,7 @@ class SumoReader:
         if road is None:
             raise RuntimeError(f"vehicle {ego!r} is on no lane (teleporting?)")
         footprint = Footprint.from_front(
-            x, y, navigation_to_heading(raw[tc.VAR_ANGLE]), raw[tc.VAR_LENGTH], raw[tc.VAR_WIDTH]
+            x, y, fromNaviDegree(raw[tc.VAR_ANGLE]), raw[tc.VAR_LENGTH], raw[tc.VAR_WIDTH]
         )
         s = self._path.s_of(lane, lane_pos, x, y)
         speed = raw[tc.VAR_SPEED]
@@ -359,7 +359,7 @@ class SumoReader:
                 elif before is not None and dt > 0.0 and cached is not None and not moved:
                     vx, vy = cached[4].vx, cached[4].vy  # a re-placement keeps the velocity
                 elif trust:
-                    speed, heading = sumo[0], navigation_to_heading(sumo[1])
+                    speed, heading = sumo[0], fromNaviDegree(sumo[1])
                     vx, vy = speed * math.cos(heading), speed * math.sin(heading)
                     if moved and hypot(mx - vx, my - vy) > SPEED_MISMATCH_MPS:
                         vx, vy = mx, my
@@ -373,6 +373,6 @@ class SumoReader:
 
 
 def _vehicle_view(vid: str, raw: dict) -> VehicleView:
-    (x, y), heading = raw[tc.VAR_POSITION], navigation_to_heading(raw[tc.VAR_ANGLE])
+    (x, y), heading = raw[tc.VAR_POSITION], fromNaviDegree(raw[tc.VAR_ANGLE])
     footprint = Footprint.from_front(x, y, heading, raw[tc.VAR_LENGTH], raw[tc.VAR_WIDTH])
     return VehicleView(vid, footprint, raw[tc.VAR_SPEED], bool(raw[tc.VAR_STOPSTATE] & 1))

@@ -18,11 +18,6 @@ _SAME_POINT_M = 1e-6
 _CROSSING_EDGE = re.compile(r":(.+)_c[0-9]+")
 
 
-def navigation_to_heading(angle_deg: float) -> float:
-    """SUMO's navigational angle (0 = north, clockwise) to radians ccw from +x."""
-    return math.radians(90.0 - angle_deg)
-
-
 def crossing_junction(conn: Any, edge: str) -> str | None:
     """The junction of a pedestrian crossing edge (``:<junction>_c<N>``, its lane
     for pedestrians only), or None if ``edge`` is not one."""

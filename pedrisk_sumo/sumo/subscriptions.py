@@ -8,9 +8,9 @@ every vehicle and person, by ID, in SUMO's order (by ID).
   (a reader with a sensor range, on any net, however large).
 - :class:`SubscribedObjects`: every object in the simulation, one subscription
   each (a reader of the whole simulation: the street). A context as wide as
-  the net costs SUMO more than its own step (measured on the street: SUMO's
-  step 47 -> 148 us, the results 8 -> 67 us), and vehicles that never move
-  again can be read once and dropped (:meth:`SubscribedObjects.hold`).
+  the net costs SUMO more than its own step (measured on the street, sc3:
+  SUMO's step 57 -> 148 us, the results 10 -> 67 us), and vehicles that never
+  move again can be read once and dropped (:meth:`SubscribedObjects.hold`).
 
 Variables are named by ``traci.constants`` (libsumo uses the same numbers).
 """

@@ -1,6 +1,7 @@
-"""LQR gains against python-control, closed-loop stability, the jerk limit."""
+"""LQR gains: the optimality conditions, a closed form, closed-loop stability, the jerk limit."""
 
-import control
+import math
+
 import numpy as np
 import pytest
 
@@ -10,6 +11,7 @@ from pedrisk_sumo.core.lqr import (
     LqrParams,
     cruise_model,
     cruise_step,
+    dlqr_gain,
     gains,
     yield_model,
     yield_step,
@@ -18,26 +20,61 @@ from pedrisk_sumo.core.lqr import (
 DT = 0.1
 
 
-def test_computed_gains_are_dlqr_of_the_papers_model():
+def closed_loop_cost(a, b, q, r, k):
+    """P of the cost x'Px of the closed loop u = -Kx: the discrete Lyapunov
+    equation P = Q + K'RK + (A - BK)' P (A - BK), solved as one linear system
+    (numpy only: no Riccati solver)."""
+    phi = a - b @ k
+    n = a.shape[0]
+    lhs = np.eye(n * n) - np.kron(phi.T, phi.T)
+    rhs = (q + k.T @ r @ k).reshape(-1)
+    return np.linalg.solve(lhs, rhs).reshape(n, n)
+
+
+def models(p, dt):
+    yield "cruise", *cruise_model(dt, p.j2_mps3), np.diag(p.q_cruise), np.array([[p.r_cruise]])
+    yield "yield", *yield_model(dt, p.j1_mps3), np.diag(p.q_yield), np.array([[p.r_yield]])
+
+
+@pytest.mark.parametrize("dt", [0.05, 0.1, 0.2])
+def test_each_gain_is_the_fixed_point_of_its_own_closed_loop_cost(dt):
+    """The LQR gain K satisfies K = (R + B'PB)^-1 B'PA with P the cost of the
+    loop it closes; any other stabilising gain would not."""
     p = LqrParams()
-    k_crs, k_yld = gains(p, DT)
-    a, b = cruise_model(DT, 0.9)
-    k, s, _ = control.dlqr(a, b, np.diag([1000.0, 1.0]), np.array([[1000.0]]))
-    # bit for bit python-control's (without slycot), so no decision changed with
-    # the switch to scipy alone
-    assert k_crs == tuple(np.ravel(k).tolist())
-    # the Riccati solution satisfies the discrete algebraic Riccati equation
-    r = np.array([[1000.0]])
-    resid = (
-        a.T @ s @ a
-        - s
-        - a.T @ s @ b @ np.linalg.inv(r + b.T @ s @ b) @ b.T @ s @ a
-        + np.diag([1000.0, 1.0])
-    )
-    assert np.abs(resid).max() < 1e-6 * np.abs(s).max()
-    a3, b3 = yield_model(DT, 2.0)
-    k3, _, _ = control.dlqr(a3, b3, np.diag([5.0, 100.0, 0.1]), np.array([[1500.0]]))
-    assert k_yld == tuple(np.ravel(k3).tolist())
+    for name, a, b, q, r, k in (
+        (*model, np.array([gain])) for model, gain in zip(models(p, dt), gains(p, dt), strict=True)
+    ):
+        cost = closed_loop_cost(a, b, q, r, k)
+        implied = np.linalg.solve(r + b.T @ cost @ b, b.T @ cost @ a)
+        assert implied == pytest.approx(k, rel=1e-8, abs=1e-12), name
+
+
+def test_each_gain_is_optimal_against_nearby_gains():
+    """A perturbed gain costs more from every start (P grows, in trace)."""
+    p = LqrParams()
+    rng = np.random.default_rng(7)
+    for (_, a, b, q, r), gain in zip(models(p, DT), gains(p, DT), strict=True):
+        k = np.array([gain])
+        best = np.trace(closed_loop_cost(a, b, q, r, k))
+        for _ in range(20):
+            other = k * (1.0 + 0.05 * rng.standard_normal(k.shape))
+            if np.abs(np.linalg.eigvals(a - b @ other)).max() >= 1.0:
+                continue  # an unstable loop: an infinite cost
+            assert np.trace(closed_loop_cost(a, b, q, r, other)) > best
+
+
+@pytest.mark.parametrize(("a", "b", "q", "r"), [(1.0, 0.1, 1.0, 1.0), (0.9, 2.0, 5.0, 0.3),
+                                                (1.2, 0.5, 0.01, 10.0)])  # fmt: skip
+def test_a_scalar_system_has_the_closed_form_gain(a, b, q, r):
+    """x' = a x + b u, cost q x^2 + r u^2: the Riccati equation is the quadratic
+    b^2 p^2 + (r (1 - a^2) - q b^2) p - q r = 0, and k = a b p / (r + b^2 p)."""
+    c = r * (1.0 - a * a) - q * b * b
+    p_dare = (-c + math.sqrt(c * c + 4.0 * b * b * q * r)) / (2.0 * b * b)
+    k = dlqr_gain(np.array([[a]]), np.array([[b]]), np.array([[q]]), np.array([[r]]))
+    assert k[0, 0] == pytest.approx(a * b * p_dare / (r + b * b * p_dare), rel=1e-10)
+
+
+def test_the_paper_preset_is_the_printed_gains():
     assert gains(LqrParams(gains="paper"), DT) == (PAPER_K_CRUISE, PAPER_K_YIELD)
 
 
@@ -86,10 +123,16 @@ def test_unknown_preset():
         LqrParams(gains="matlab")
 
 
-@pytest.mark.parametrize("dt", [0.02, 0.05, 0.2, 0.5])
+@pytest.mark.parametrize("dt", [0.02, 0.05, 0.1, 0.2, 0.5])
 @pytest.mark.parametrize("q, r", [((5.0, 100.0, 0.1), 1500.0), ((1.0, 10.0, 1.0), 10.0)])
 def test_the_yield_gain_is_python_controls_bit_for_bit(dt, q, r):
+    """A pin, not a check of the method: the committed results (docs/results)
+    were made with python-control's dlqr gains, so these stay those, bit for bit."""
+    control = pytest.importorskip("control")
     p = LqrParams(q_yield=q, r_yield=r)
     a, b = yield_model(dt, p.j1_mps3)
     k, _, _ = control.dlqr(a, b, np.diag(q), np.array([[r]]))
     assert gains(p, dt)[1] == tuple(np.ravel(k).tolist())
+    a, b = cruise_model(dt, p.j2_mps3)
+    k, _, _ = control.dlqr(a, b, np.diag(p.q_cruise), np.array([[p.r_cruise]]))
+    assert gains(p, dt)[0] == tuple(np.ravel(k).tolist())

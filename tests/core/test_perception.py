@@ -60,9 +60,8 @@ def test_vehicles_occlude_and_are_seen_in_part():
 def test_hidden_kerb_stretches_behind_a_row_of_parked_cars():
     snap = scene(ego_s=10.0, vehicles=row(-1, 24.0, 54.0))
     seen = perceive(snap, P)
-    right = seen.hidden_stretches(0)
-    assert any(lo <= 30.0 and hi >= 50.0 for lo, hi in right)  # behind the row
     s = seen.kerb_s
+    assert seen.kerb_hidden[0][(s >= 30.0) & (s <= 50.0)].all()  # the right kerb behind the row
     left_visible = ~seen.kerb_hidden[1][(s > 20) & (s < 55)]
     assert left_visible.all()  # the other kerb, with no cars, is in sight
     empty = perceive(scene(ego_s=10.0), P)

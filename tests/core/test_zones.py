@@ -73,12 +73,7 @@ def test_zones_are_ordered_and_use_mu_g():
     assert p.a_max_mps2 == pytest.approx(0.7 * 9.81)
     assert p.t_ramp_comfort_s == pytest.approx(2.0 / 0.9)
     z = RiskZones.at(30 / 3.6, p, 0.3, 50.0)
-    assert 0 < z.d_stop_min <= z.d_stop_comfort_min <= z.d_stop_comfort < z.r_visible
-    assert (
-        z.zone(1.0) == "danger"
-        and z.zone(z.d_stop_min + 0.1) == "discomfort"
-        and z.zone(40.0) == "safety"
-    )
+    assert 0 < z.d_stop_min < z.d_stop_comfort < z.r_visible
     assert z.d_stop_min == pytest.approx(0.3 * 30 / 3.6 + closed_form(30 / 3.6, p.a_max_mps2, 0.2))
     assert RiskZones.at(0.0, p, 0.3, 50.0).d_stop_comfort == 0.0
     assert math.isclose(z.d_stop_comfort, 0.3 * 30 / 3.6 + closed_form(30 / 3.6, 2.0, 2.0 / 0.9))

@@ -1,4 +1,4 @@
-"""The README's gymnasium example runs as printed (in a fresh process: libsumo)."""
+"""The README's gymnasium example runs as printed, and prints what the README says it prints."""
 
 import re
 import subprocess
@@ -8,11 +8,11 @@ from pathlib import Path
 README = Path(__file__).resolve().parents[2] / "README.md"
 
 
-def test_readme_side_by_side_example_runs():
+def test_readme_side_by_side_example_prints_what_the_readme_shows():
     section = README.read_text().split("## Gymnasium environments", 1)[1]
     code = re.search(r"```python\n(.*?)```", section, re.S).group(1)
-    out = subprocess.run(
+    printed = re.search(r"prints\n\n```\n(.*?)```", section, re.S).group(1)
+    out = subprocess.run(  # a fresh process: libsumo
         [sys.executable, "-c", code], capture_output=True, text=True, timeout=300, check=True
-    ).stdout.splitlines()
-    assert [line.split()[0] for line in out] == ["random", "proposed"]
-    assert "finished" in out[1]
+    ).stdout
+    assert out.splitlines() == printed.splitlines()

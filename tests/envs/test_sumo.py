@@ -152,27 +152,32 @@ def test_async_vector_env_with_two_workers_matches_single_envs():
 
 
 def episode_return(env, seed, policy):
+    """(return, outcome) of one episode; the return is also the sum of the reported terms."""
     env.reset(seed=seed)
-    total, done = 0.0, False
+    total, terms, done = 0.0, 0.0, False
     while not done:
         _, reward, terminated, truncated, info = env.step(policy(env.unwrapped.snapshot))
         total += reward
+        terms += math.fsum(info["reward_terms"].values())
         done = terminated or truncated
+    assert total == pytest.approx(terms, abs=1e-9)
     return total, info["outcome"]
 
 
-def test_the_reward_ranks_a_safe_finish_above_a_collision(env):
+def test_the_reward_ranks_every_safe_finish_above_every_collision(env):
     proposed, cruise = make_controller("proposed"), make_controller("cruise")
     env.action_space.seed(0)
-    returns = {}
-    for name, policy in (
-        ("proposed", lambda snap: np.array([proposed.act(snap).acceleration])),
-        ("cruise", lambda snap: np.array([cruise.act(snap).acceleration])),
-        ("random", lambda snap: env.action_space.sample()),
-    ):
-        proposed.reset()
-        cruise.reset()
-        returns[name] = episode_return(env, 7, policy)
-    # on this street the proposed controller finishes, the others hit a pedestrian
-    assert [outcome for _, outcome in returns.values()] == ["finished", "collision", "collision"]
-    assert returns["proposed"][0] > 0.0 > returns["cruise"][0] > returns["random"][0]
+    runs = []
+    for seed in (7, 8):
+        for policy in (
+            lambda snap: np.array([proposed.act(snap).acceleration]),
+            lambda snap: np.array([cruise.act(snap).acceleration]),
+            lambda snap: env.action_space.sample(),
+        ):
+            proposed.reset()
+            cruise.reset()
+            runs.append(episode_return(env, seed, policy))
+    finished = [ret for ret, outcome in runs if outcome == "finished"]
+    collided = [ret for ret, outcome in runs if outcome == "collision"]
+    assert finished and collided  # the blind drivers hit someone: both kinds to rank
+    assert min(finished) > 0.0 > max(collided)

@@ -124,6 +124,11 @@ def test_generated_dart_outs_meet_a_limit_speed_ego_at_their_drawn_impact_positi
     assert checked > 150
 
 
+def started(crowd):
+    """When each crosser started (its step-out's time), by id."""
+    return {out.pedestrian: out.time for out in crowd.step_outs}
+
+
 def gap_acceptor(critical_gap, ready=math.inf, s=50.0, l0=-5.0):
     plan = PedestrianPlan("g", MIDBLOCK, s, l0, 1.5, math.inf, -l0, 0, timing=GAP_ACCEPTANCE)
     return dataclasses.replace(plan, critical_gap_s=critical_gap, ready_distance_m=ready)
@@ -133,11 +138,11 @@ def test_a_gap_acceptor_waits_for_its_gap_then_crosses_in_front_of_a_stopped_ego
     crowd = PedestrianCrowd((gap_acceptor(4.0, ready=40.0),), STREET, 0.5)
     crowd.advance(0.0, DT, ego_front_s=5.0, ego_speed=8.0)  # 45 m: not at the kerb yet
     crowd.advance(0.1, DT, ego_front_s=15.0, ego_speed=8.0)  # 35 m / 8 m/s = 4.4 s > 4 s
-    assert crowd.start_times == [0.1]
+    assert started(crowd) == {"g": 0.1}
     crowd = PedestrianCrowd((gap_acceptor(4.0),), STREET, 0.5)
     crowd.advance(0.0, DT, ego_front_s=25.0, ego_speed=8.0)  # 25 m / 8 m/s = 3.1 s: waits
     crowd.advance(0.1, DT, ego_front_s=40.0, ego_speed=2.0)  # 5 s > 4 s: a slowing ego
-    assert crowd.start_times == [0.1]
+    assert started(crowd) == {"g": 0.1}
     crowd = PedestrianCrowd((gap_acceptor(4.0),), STREET, 0.5)
     crowd.advance(0.0, DT, ego_front_s=45.0, ego_speed=3.0)  # 1.7 s: waits
     crowd.advance(0.1, DT, ego_front_s=46.0, ego_speed=0.0)  # stopped: an unlimited gap
@@ -149,7 +154,7 @@ def test_a_gap_acceptor_crosses_behind_the_ego_and_not_into_its_side():
     crowd = PedestrianCrowd((gap_acceptor(4.0, l0=-1.76),), STREET, 0.5, 0.25)
     for k in range(60):  # 8 m/s from 40 m: its front passes 50 m at 1.25 s
         crowd.advance(round(k * DT, 9), DT, 40.0 + 0.8 * k, 8.0, EGO_LENGTH)
-        if crowd.start_times[0] is None:
+        if not crowd.step_outs:
             continue
         front = 40.0 + 0.8 * k
         if front - EGO_LENGTH - 0.25 <= 50.0:  # the body still spans the line

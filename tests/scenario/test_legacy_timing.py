@@ -62,7 +62,8 @@ def fingerprint(spec, seeds) -> str:
             a = -2.5 if 3.0 <= t < 7.0 else (0.0 if t < 9.0 else 1.5)
             v = min(max(v + a * dt, 0.0), 25.0 / 3.0)
             s += v * dt
-        starts = [None if x is None else _h(x) for x in crowd.start_times]
+        started = {out.pedestrian: out.time for out in crowd.step_outs}
+        starts = [_h(started[p.id]) if p.id in started else None for p in layout.pedestrians]
         digest.update(repr(starts).encode())
     return digest.hexdigest()[:32]
 

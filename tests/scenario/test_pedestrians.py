@@ -9,12 +9,17 @@ CROSSER = PedestrianPlan("p", MIDBLOCK, 50.0, -3.0, 1.5, 2.0, 5.0, 0)
 WALKER = PedestrianPlan("w", SIDEWALK, 95.0, 5.5, 1.0, float("inf"), 5.5, 1)
 
 
+def started(crowd):
+    """When each crosser started (its step-out's time), by id."""
+    return {out.pedestrian: out.time for out in crowd.step_outs}
+
+
 def test_crosser_waits_until_time_to_arrival_below_threshold():
     crowd = PedestrianCrowd((CROSSER,), STREET, 0.5)
     crowd.advance(0.0, 0.1, ego_front_s=30.0, ego_speed=8.0)  # TTA 2.5 s > 2 s
-    assert crowd.positions()[0].l == -3.0 and crowd.start_times == [None]
+    assert crowd.positions()[0].l == -3.0 and started(crowd) == {}
     crowd.advance(0.1, 0.1, ego_front_s=34.5, ego_speed=8.0)  # TTA 1.94 s
-    assert crowd.start_times == [0.1]
+    assert started(crowd) == {"p": 0.1}
     assert crowd.positions()[0].l == pytest.approx(-3.0 + 0.15)
 
 
@@ -29,9 +34,9 @@ def test_crosser_walks_at_its_speed_and_stops_on_the_far_sidewalk():
 def test_stopped_ego_counts_as_approaching_at_walking_pace():
     crowd = PedestrianCrowd((CROSSER,), STREET, 0.5)
     crowd.advance(0.0, 0.1, ego_front_s=48.5, ego_speed=0.0)  # 1.5 m / 0.5 m/s = 3 s > 2 s
-    assert crowd.start_times == [None]
+    assert started(crowd) == {}
     crowd.advance(0.1, 0.1, ego_front_s=49.1, ego_speed=0.0)  # 0.9 m -> 1.8 s
-    assert crowd.start_times == [0.1]
+    assert started(crowd) == {"p": 0.1}
 
 
 def test_passed_crossers_never_start_and_walkers_stop_at_the_end():
