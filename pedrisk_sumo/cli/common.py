@@ -129,28 +129,16 @@ def add_run_arguments(p: argparse.ArgumentParser, default_out: str) -> None:
     """The flags every simulator's runner shares (scenario, episodes, controllers, output, ...)."""
     p.add_argument("--scenario", required=True, help="sc1, sc2, sc3, all, or a scenario TOML path")
     p.add_argument(
-        "--episodes",
-        type=int_at_least(1),
-        default=1000,
-        help="episodes per controller (default 1000)",
-    )
-    p.add_argument(
         "--controllers",
         default=DEFAULT_CONTROLLERS,
         help=f"comma list (default {DEFAULT_CONTROLLERS})",
     )
-    p.add_argument(
-        "--seed",
-        type=int_at_least(0),
-        default=0,
-        help="base seed; episode i of every controller gets the same derived seed",
-    )
-    p.add_argument(
-        "--workers",
-        type=int_at_least(1),
-        default=os.cpu_count() or 1,
-        help="local worker processes (default: the cores)",
-    )
+    for flag, minimum, default, text in (
+        ("--episodes", 1, 1000, "episodes per controller (default 1000)"),
+        ("--seed", 0, 0, "base seed; episode i of every controller gets the same derived seed"),
+        ("--workers", 1, os.cpu_count() or 1, "local worker processes (default: the cores)"),
+    ):
+        p.add_argument(flag, type=int_at_least(minimum), default=default, help=text)
     p.add_argument(
         "--dask", metavar="ADDRESS", help="run on an existing Dask cluster (scheduler address)"
     )

@@ -20,24 +20,15 @@ from pathlib import Path
 
 from pedrisk_sumo.batch.jobs import HIGHWAY
 from pedrisk_sumo.batch.runner import Evaluation
-from pedrisk_sumo.cli.common import (
-    BAD_INPUT,
-    Parser,
-    add_run_arguments,
-    default_out_root,
-    plan_runs,
-    run_plan,
-    usage_error,
-    versions,
-)
+from pedrisk_sumo.cli import common
 from pedrisk_sumo.seeding import episode_seed
 
 PROG = "run_highway.py"
 
 
-def build_parser() -> Parser:
-    p = Parser(prog=PROG, description=__doc__.splitlines()[0])
-    add_run_arguments(p, "results/highway/<scenario>/")
+def build_parser() -> common.Parser:
+    p = common.Parser(prog=PROG, description=__doc__.splitlines()[0])
+    common.add_run_arguments(p, "results/highway/<scenario>/")
     p.add_argument(
         "--record",
         type=Path,
@@ -52,17 +43,17 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     try:
         args = build_parser().parse_args(argv)
-        plan = plan_runs(args)
+        plan = common.plan_runs(args)
         if args.record is not None:
             check_recording(args.record)
-    except (*BAD_INPUT, RecordError) as exc:
-        return usage_error(PROG, exc)
+    except (*common.BAD_INPUT, RecordError) as exc:
+        return common.usage_error(PROG, exc)
 
     def evaluation(run, scenario: str, k: int) -> Evaluation:
         return Evaluation(run, tuple(plan.names), args.episodes, args.seed, HIGHWAY)
 
-    out_root = default_out_root(args, plan, Path("results") / "highway")
-    status = run_plan(PROG, args, plan, out_root, evaluation, versions(HIGHWAY))
+    out_root = common.default_out_root(args, plan, Path("results") / "highway")
+    status = common.run_plan(PROG, args, plan, out_root, evaluation, common.versions(HIGHWAY))
     if args.record is None or status not in (0, 1):
         return status
     return max(status, _record(args, plan))
@@ -76,7 +67,7 @@ def _record(args, plan) -> int:
     try:
         result = record_episode(run.scenario, controller, seed, args.record, run.controller)
     except (RecordError, OSError) as exc:
-        return usage_error(PROG, f"recording failed: {exc}")
+        return common.usage_error(PROG, f"recording failed: {exc}")
     print(
         f"{PROG}: recorded {run.scenario.name}, {controller}, seed {seed} "
         f"({result.outcome}, {result.end_time:g} s) to {args.record}",

@@ -323,20 +323,35 @@ def _perceive(snapshot: Snapshot, p: SensorParams, occlusion: bool, fast: bool) 
         pedestrians = tuple(
             q for q, ok in zip(snapshot.pedestrians, seen_pedestrians.tolist(), strict=True) if ok
         )
-    crosswalks = _crosswalks_ahead(snapshot, p)
     kerb_s = _kerb_s(snapshot, p)
-    # A kerb sample is hidden when a vehicle occludes it or it is out of range;
-    # not when it is merely outside the viewing angle (the ego saw it coming).
+    hide = occluders.hidden if occluders is not None else None
+    if hide is None and occluding:
+        hide = functools.partial(shapely.contains_xy, hidden_by_vehicles)
+    hidden = _kerb_hidden(snapshot, kerb_s, x, y, p.r_visible_m, hide)
+    return Perception(
+        vehicles, pedestrians, _crosswalks_ahead(snapshot, p), kerb_s, hidden, visible
+    )
+
+
+def _kerb_hidden(
+    snapshot: Snapshot,
+    kerb_s: np.ndarray,
+    x: float,
+    y: float,
+    r: float,
+    hide: Callable[[np.ndarray, np.ndarray], np.ndarray] | None,
+) -> np.ndarray:
+    """(2, n) bool: the right / left kerb samples at ``kerb_s`` hidden from the
+    sensor at (x, y): out of range ``r``, or where ``hide(px, py)`` says a
+    vehicle occludes them (None: nothing occludes). Not when a sample is merely
+    outside the viewing angle (the ego saw it coming)."""
     n = len(kerb_s)
-    hidden = np.zeros((2, n), dtype=bool)
-    if n:
-        pts = snapshot.road.path.points_at(
-            np.concatenate([kerb_s, kerb_s]), np.repeat(snapshot.road.kerb_offsets, n)
-        )
-        hidden = np.hypot(pts[:, 0] - x, pts[:, 1] - y) > p.r_visible_m  # out of range
-        if occluders is not None:
-            hidden |= occluders.hidden(pts[:, 0], pts[:, 1])
-        elif occluding:
-            hidden |= shapely.contains_xy(hidden_by_vehicles, pts[:, 0], pts[:, 1])
-        hidden = hidden.reshape(2, n)
-    return Perception(vehicles, pedestrians, crosswalks, kerb_s, hidden, visible)
+    if not n:
+        return np.zeros((2, n), dtype=bool)
+    pts = snapshot.road.path.points_at(
+        np.concatenate([kerb_s, kerb_s]), np.repeat(snapshot.road.kerb_offsets, n)
+    )
+    hidden = np.hypot(pts[:, 0] - x, pts[:, 1] - y) > r  # out of range
+    if hide is not None:
+        hidden |= hide(pts[:, 0], pts[:, 1])
+    return hidden.reshape(2, n)
