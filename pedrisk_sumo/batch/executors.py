@@ -27,12 +27,24 @@ import signal
 import sys
 import threading
 import time
+from collections import deque
 from collections.abc import Callable, Iterable, Iterator
-from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
+from concurrent.futures import (
+    FIRST_COMPLETED,
+    Executor,
+    Future,
+    ProcessPoolExecutor,
+    as_completed,
+    wait,
+)
+from concurrent.futures.process import BrokenProcessPool
 from typing import Any
 
 from pedrisk_sumo.batch.worker import close_worker_session, kill_worker_sumo
 
+#: Jobs in a local pool at once, per worker; chosen here: enough to keep every
+#: worker busy, few enough that a worker's death puts only these in doubt.
+JOBS_IN_FLIGHT_PER_WORKER = 2
 #: How often a worker checks that its parent is alive [s]; chosen here: an
 #: orphan is gone within a second, at no measurable cost.
 PARENT_POLL_S = 0.5
@@ -82,6 +94,35 @@ class InlineExecutor(Executor):
         return future
 
 
+class LocalPool(Executor):
+    """A :class:`~concurrent.futures.ProcessPoolExecutor` of spawned workers
+    that can be restarted when a worker dies (a SUMO that segfaults takes its
+    worker with it, and the pool breaks: every job in it fails)."""
+
+    def __init__(self, workers: int) -> None:
+        self.workers = workers
+        self._pool = self._new()
+
+    def _new(self) -> ProcessPoolExecutor:
+        return ProcessPoolExecutor(
+            self.workers,
+            mp_context=multiprocessing.get_context("spawn"),
+            initializer=watch_parent,
+            initargs=(os.getpid(),),
+        )
+
+    def submit(self, fn: Callable[..., Any], /, *args: Any, **kwargs: Any) -> Future:
+        return self._pool.submit(fn, *args, **kwargs)
+
+    def restart(self) -> None:
+        """A fresh pool in place of a broken one."""
+        self._pool.shutdown(wait=True, cancel_futures=True)
+        self._pool = self._new()
+
+    def shutdown(self, wait: bool = True, *, cancel_futures: bool = False) -> None:
+        self._pool.shutdown(wait=wait, cancel_futures=cancel_futures)
+
+
 @contextlib.contextmanager
 def open_executor(workers: int, dask_address: str | None = None) -> Iterator[Executor]:
     """An executor for a ``with`` block: a Dask cluster's (``dask_address``), this
@@ -102,32 +143,102 @@ def open_executor(workers: int, dask_address: str | None = None) -> Iterator[Exe
         finally:
             close_worker_session()
     else:
-        pool = ProcessPoolExecutor(
-            workers,
-            mp_context=multiprocessing.get_context("spawn"),
-            initializer=watch_parent,
-            initargs=(os.getpid(),),
-        )
+        pool = LocalPool(workers)
         try:
             yield pool
         finally:
             pool.shutdown(wait=True, cancel_futures=True)
 
 
-def completed(executor: Executor, fn: Callable[[Any], Any], jobs: Iterable[Any]) -> Iterator[Any]:
-    """``fn(job)`` of every job, in the order they finish (a job's exception is
-    raised when its turn comes). Jobs not yet finished are cancelled when the
-    caller stops early. An executor that runs each job as it is submitted
-    (:class:`InlineExecutor`) gets one at a time, so results still come as
-    they finish."""
+def completed(
+    executor: Executor,
+    fn: Callable[[Any], Any],
+    jobs: Iterable[Any],
+    lost: Callable[[Any, BaseException], Any] | None = None,
+) -> Iterator[Any]:
+    """``fn(job)`` of every job, in the order they finish. Jobs not yet finished
+    are cancelled when the caller stops early. An executor that runs each job
+    as it is submitted (:class:`InlineExecutor`) gets one at a time, so results
+    still come as they finish.
+
+    A job whose worker dies under it (a SUMO that segfaults takes its process
+    with it) gives ``lost(job, exc)`` in place of its result, and the other
+    jobs go on; with ``lost=None`` the exception is raised. On a
+    :class:`LocalPool` a dead worker breaks the whole pool, so the jobs that
+    were in it are run again one at a time on a fresh pool: the one that kills
+    its worker again is lost, the others give their results (each job is a
+    deterministic episode, so a re-run gives the same row). On Dask the
+    scheduler retries a lost task on other workers and fails only its future
+    (``KilledWorker``)."""
     if getattr(executor, "runs_on_submit", False):
         for job in jobs:
             yield executor.submit(fn, job).result()
         return
-    futures = [executor.submit(fn, job) for job in jobs]
+    if isinstance(executor, LocalPool):
+        yield from _completed_on_pool(executor, fn, jobs, lost)
+        return
+    futures = {executor.submit(fn, job): job for job in jobs}
     try:
         for future in as_completed(futures):
-            yield future.result()
+            try:
+                result = future.result()
+            except Exception as exc:  # the job's worker was lost (Dask: KilledWorker)
+                if lost is None:
+                    raise
+                result = lost(futures[future], exc)
+            yield result
     finally:
         for future in futures:
+            future.cancel()
+
+
+def _completed_on_pool(
+    pool: LocalPool,
+    fn: Callable[[Any], Any],
+    jobs: Iterable[Any],
+    lost: Callable[[Any, BaseException], Any] | None,
+) -> Iterator[Any]:
+    queue = deque(jobs)
+    window = JOBS_IN_FLIGHT_PER_WORKER * pool.workers
+    in_flight: dict[Future, Any] = {}
+    try:
+        while queue or in_flight:
+            broken = False
+            while queue and len(in_flight) < window:
+                try:
+                    future = pool.submit(fn, queue[0])
+                except BrokenProcessPool:
+                    broken = True
+                    break
+                in_flight[future] = queue.popleft()
+            if not broken:
+                done, _ = wait(in_flight, return_when=FIRST_COMPLETED)
+                for future in done:
+                    if isinstance(future.exception(), BrokenProcessPool):
+                        broken = True
+                    else:
+                        del in_flight[future]
+                        yield future.result()
+            if not broken:
+                continue
+            wait(in_flight)  # the rest fail with the pool (or had just finished)
+            suspects = []
+            for future, job in in_flight.items():
+                if isinstance(future.exception(), BrokenProcessPool):
+                    suspects.append(job)
+                else:
+                    yield future.result()
+            in_flight.clear()
+            pool.restart()
+            for job in suspects:  # alone in the pool: a death is this job's
+                try:
+                    result = pool.submit(fn, job).result()
+                except BrokenProcessPool as exc:
+                    if lost is None:
+                        raise
+                    pool.restart()
+                    result = lost(job, exc)
+                yield result
+    finally:
+        for future in in_flight:
             future.cancel()

@@ -136,6 +136,21 @@ def run_job(job: Job) -> JobOutcome:
         return JobOutcome(job.key, None, error)
 
 
+def lost_outcome(job: Job, exc: BaseException) -> JobOutcome:
+    """The errors.csv row of a job whose worker process died under it (SUMO
+    crashed, or the process was killed): the sweep records it and goes on."""
+    error = {
+        "scenario": job.scenario.name,
+        "controller": job.controller,
+        "episode": job.episode,
+        "seed": job.seed,
+        "error": f"WorkerDied: the worker process died running this episode "
+        f"({type(exc).__name__}: {exc})".replace("\n", " "),
+        "traceback": "",
+    }
+    return JobOutcome(job.key, None, error)
+
+
 def format_value(value) -> str:
     """Deterministic text for a CSV cell."""
     if isinstance(value, bool):

@@ -25,6 +25,7 @@ from pedrisk_sumo.batch.jobs import (
     SumoOptions,
     check_simulator,
     format_value,
+    lost_outcome,
     run_job,
 )
 from pedrisk_sumo.batch.overrides import RunConfig
@@ -177,7 +178,7 @@ def evaluate(
     rows_out, errors_out = _Appender(episodes_csv, COLUMNS), _Appender(errors_csv, ERROR_COLUMNS)
     failures = 0
     try:
-        for outcome in completed(executor, job_fn, todo):
+        for outcome in completed(executor, job_fn, todo, lost_outcome):
             if outcome.row is not None:
                 rows_out.write(outcome.row)
             else:
