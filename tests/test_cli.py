@@ -1,5 +1,6 @@
 """scripts/run_sumo.py: runs, prints the metrics; bad input is one line and exit 2."""
 
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -81,3 +82,37 @@ def test_compare_episodes_finds_every_differing_cell(tmp_path, capsys):
     assert "b2 episode 0: collision 1 -> 0" in out and "2 shared rows" in out
     assert compare([str(tmp_path / "a.csv"), str(tmp_path / "c.csv")]) == 0
     assert compare([str(tmp_path / "a.csv"), str(tmp_path / "nope.csv")]) == 2
+
+
+def _sweep_point(folder, k, share, mt3):
+    per = {
+        c: {"episodes": 10, "mt3": mt3 + j, "mt4": {"mean": 0.5 + j}, "ci95": {"mt4_mean": [0.4, 0.7 + j]}}
+        for j, c in enumerate(("b1", "proposed"))
+    }  # fmt: skip
+    config = {"scenario": {"pedestrians": {"timing": {"midblock_hidden": {"dart_out_share": share}}}},
+              "controller": {}}  # fmt: skip
+    point = folder / f"point_{k:03d}"
+    point.mkdir(parents=True)
+    doc = {"scenario": "sc2", "controllers": per, "config": config}
+    (point / "summary.json").write_text(json.dumps(doc))
+
+
+def test_sweep_figure_plots_the_swept_key_and_rejects_others(tmp_path, capsys):
+    from pedrisk_sumo.cli.sweep_figure import main as sweep_figure
+    from pedrisk_sumo.cli.sweep_figure import sweep_points
+
+    for k, share in enumerate((0.5, 0.25)):
+        _sweep_point(tmp_path, k, share, mt3=8 - k)
+    key = "scenario.pedestrians.timing.midblock_hidden.dart_out_share"
+    scenario, points = sweep_points(tmp_path, key)
+    assert scenario == "sc2" and [(v, per["b1"]["mt3"]) for v, per in points] == [
+        (0.5, 8),
+        (0.25, 7),
+    ]
+    assert sweep_figure([str(tmp_path), "--key", key]) == 0
+    assert (tmp_path / "sensitivity_dart_out_share.png").stat().st_size > 0
+    assert sweep_figure([str(tmp_path), "--key", "scenario.pedestrians.count"]) == 2
+    assert "not in the run's configuration" in capsys.readouterr().err
+    _sweep_point(tmp_path, 2, 0.5, mt3=5)  # a second key varies: two points at 0.5
+    assert sweep_figure([str(tmp_path), "--key", key]) == 2
+    assert "points share values" in capsys.readouterr().err
