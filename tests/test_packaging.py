@@ -36,6 +36,8 @@ def test_wheel_ships_nets_and_scenarios_and_runs_outside_the_repo(tmp_path, libs
     for city in ("hersfeld.tll.xml", "hersfeld.rou.xml", "README.md"):
         assert f"pedrisk_sumo/_data/sumo_nets/hersfeld/{city}" in names
     assert "pedrisk_sumo/_data/scenarios/sc3.toml" in names
+    for module in (ROOT / "pedrisk_sumo").rglob("*.py"):  # every module, every subpackage
+        assert module.relative_to(ROOT).as_posix() in names
     site = tmp_path / "site"
     zipfile.ZipFile(wheel).extractall(site)
     elsewhere = tmp_path / "elsewhere"
