@@ -125,30 +125,30 @@ def run_job(job: Job) -> JobOutcome:
         return JobOutcome(job.key, row_of(_metrics(job, result), job.episode), None)
     except Exception as exc:  # noqa: BLE001 - recorded, the sweep goes on
         close_worker_session()  # a failed SUMO is restarted by the next job
-        error = {
-            "scenario": job.scenario.name,
-            "controller": job.controller,
-            "episode": job.episode,
-            "seed": job.seed,
-            "error": f"{type(exc).__name__}: {exc}".replace("\n", " "),
-            "traceback": traceback.format_exc(),
-        }
-        return JobOutcome(job.key, None, error)
+        return _failed(job, f"{type(exc).__name__}: {exc}", traceback.format_exc())
 
 
 def lost_outcome(job: Job, exc: BaseException) -> JobOutcome:
     """The errors.csv row of a job whose worker process died under it (SUMO
     crashed, or the process was killed): the sweep records it and goes on."""
-    error = {
+    return _failed(
+        job,
+        f"WorkerDied: the worker process died running this episode ({type(exc).__name__}: {exc})",
+        "",
+    )
+
+
+def _failed(job: Job, error: str, trace: str) -> JobOutcome:
+    """The outcome of a failed job: its errors.csv row (``error`` on one line)."""
+    row = {
         "scenario": job.scenario.name,
         "controller": job.controller,
         "episode": job.episode,
         "seed": job.seed,
-        "error": f"WorkerDied: the worker process died running this episode "
-        f"({type(exc).__name__}: {exc})".replace("\n", " "),
-        "traceback": "",
+        "error": error.replace("\n", " "),
+        "traceback": trace,
     }
-    return JobOutcome(job.key, None, error)
+    return JobOutcome(job.key, None, row)
 
 
 def format_value(value) -> str:
