@@ -115,9 +115,10 @@ class TimingSpec:
     """
 
     crosswalk: KindTiming = field(default_factory=KindTiming)
-    #: Mid-block crossers waiting in the gap behind a parked car. The dart-out
-    #: share is calibrated later (1.0 chosen here: the paper's occluded
-    #: pedestrians "emerge randomly", i.e. regardless of the ego).
+    #: Mid-block crossers waiting in the gap behind a parked car. Default 1.0,
+    #: chosen here: the paper's occluded pedestrians "emerge randomly", i.e.
+    #: regardless of the ego; sc1-sc3 ship 0.25, calibrated on Table II's
+    #: baselines (docs/calibration.md).
     midblock_hidden: KindTiming = field(default_factory=lambda: KindTiming(dart_out_share=1.0))
     #: Mid-block crossers at the kerb, in view (no parked car left to hide behind).
     midblock_visible: KindTiming = field(default_factory=KindTiming)
@@ -146,8 +147,9 @@ class DartOutSpec:
     into the flank, or just behind the car), above 1 it has just crossed it.
     """
 
-    #: Chosen here (calibrated later): one Euro NCAP step (25 % of the width)
-    #: beyond each corner, so near-misses on both sides are part of the draw.
+    #: Default chosen here: one Euro NCAP step (25 % of the width) beyond each
+    #: corner, so near-misses on both sides are part of the draw; sc1-sc3 ship
+    #: -1 to 2, calibrated on Table II's baselines (docs/calibration.md).
     impact_fraction_min: float = -0.25
     impact_fraction_max: float = 1.25
     #: The speed the synchronisation assumes [m/s]; unset: the street's speed

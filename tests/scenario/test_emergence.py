@@ -109,7 +109,7 @@ def test_an_ego_slower_than_the_reference_meets_it_later_and_further_across(slow
 def test_generated_dart_outs_meet_a_limit_speed_ego_at_their_drawn_impact_positions():
     v = SPEC.street.speed_limit_mps
     checked = 0
-    for seed in range(40):
+    for seed in range(80):
         layout = generate(SPEC, seed)
         darters = [p for p in layout.pedestrians if p.timing == DART_OUT]
         # those whose distance exceeds the ego's start distance start at once, too late
@@ -207,18 +207,23 @@ def _layouts(spec, seeds=range(300)):
 
 
 def test_the_shipped_rules_per_kind():
+    hidden_rules = []
     for layout in _layouts(SPEC, range(100)):
         for p in layout.pedestrians:
             expected = {
-                "crosswalk": GAP_ACCEPTANCE,
-                "midblock_hidden": DART_OUT,
-                "midblock_visible": GAP_ACCEPTANCE,
-            }.get(p.crossing_kind)
-            assert p.timing == (expected or TTA_WINDOW)
+                "crosswalk": (GAP_ACCEPTANCE,),
+                "midblock_hidden": (DART_OUT, GAP_ACCEPTANCE),  # a calibrated share darts out
+                "midblock_visible": (GAP_ACCEPTANCE,),
+            }.get(p.crossing_kind, (TTA_WINDOW,))
+            assert p.timing in expected
+            if p.crossing_kind == "midblock_hidden":
+                hidden_rules.append(p.timing == DART_OUT)
             if p.timing == DART_OUT:
-                assert -0.25 <= p.impact_fraction <= 1.25 and math.isinf(p.trigger_tta_s)
+                assert -1.0 <= p.impact_fraction <= 2.0 and math.isinf(p.trigger_tta_s)
             if p.timing == GAP_ACCEPTANCE:
                 assert 0.0 <= p.ready_distance_m <= 60.0 and math.isinf(p.trigger_distance_m)
+    # sc2's 0.25 over ~900 hidden crossers: one standard error is 0.014
+    assert len(hidden_rules) > 800 and np.mean(hidden_rules) == pytest.approx(0.25, abs=0.04)
 
 
 def test_the_running_share_shows_up_in_the_draws():
@@ -311,7 +316,7 @@ BAD_VALUES = [
         "dart_out",
         r"timing\.midblock_hiden: unknown key; did you mean midblock_hidden\?",
     ),
-    ("dart_out.impact_fraction_min", 1.5, r"dart_out: need -1 <= impact_fraction_min <= "),
+    ("dart_out.impact_fraction_min", 2.5, r"dart_out: need -1 <= impact_fraction_min <= "),
     ("dart_out.reference_speed_mps", "fast", r"dart_out\.reference_speed_mps: expected a number"),
     ("gap_acceptance.critical_gap_log_std", -0.1, r"gap_acceptance: need critical_gap_median_s"),
     ("gap_acceptance.ready_distance_m", [60.0, 10.0], r"gap_acceptance: ready_distance_m must"),

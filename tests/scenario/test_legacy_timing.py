@@ -26,6 +26,8 @@ LEGACY = [
     ("scenario.pedestrians.timing.midblock_hidden.dart_out_share", 0.0),
     ("scenario.pedestrians.running.share", 0.0),
 ]
+#: The counts the old code had (sc2 and sc3 were calibrated later, docs/calibration.md).
+OLD_COUNTS = {"sc2": [14, 18], "sc3": [15, 19]}
 OLD_FINGERPRINTS = {
     "sc1": "c6a037b0bb4ee7ff9a0b3d501d834e39",
     "sc2": "8cdd61b38b1ba4ed59616db4ff9d1fca",
@@ -71,7 +73,8 @@ def fingerprint(spec, seeds) -> str:
 @pytest.mark.parametrize("name", sorted(OLD_FINGERPRINTS))
 def test_tta_window_everywhere_remakes_the_old_episodes(name):
     base = RunConfig(load_scenario(name), ControllerConfig())
-    spec = apply_overrides(base, LEGACY).scenario
+    counts = [("scenario.pedestrians.count", OLD_COUNTS[name])] if name in OLD_COUNTS else []
+    spec = apply_overrides(base, [*LEGACY, *counts]).scenario
     assert fingerprint(spec, range(12)) == OLD_FINGERPRINTS[name]
 
 
