@@ -55,12 +55,19 @@ def scores(p: np.ndarray, y: np.ndarray) -> dict:
     return {"brier": brier(p, y), "logloss": log_loss(p, y), "ece": reliability(p, y, BINS).ece}
 
 
-def block(z: np.ndarray, y: np.ndarray, w_heuristic: np.ndarray, w_fitted: np.ndarray) -> dict:
-    """One calibration.json block: both weight vectors scored on (z, y)."""
+def block(
+    z: np.ndarray, y: np.ndarray, w_heuristic: np.ndarray, w_fitted: np.ndarray, constant: float
+) -> dict:
+    """One calibration.json block: both weight vectors scored on (z, y), and the
+    reference a score must beat to say the features tell anything: the
+    ``constant`` probability everywhere (the training base rate; its ECE is
+    not informative and not given)."""
     out = {"n": int(len(y)), "base_rate": float(y.mean()) if len(y) else None}
     for name, w in (("heuristic", w_heuristic), ("fitted", w_fitted)):
         for key, value in scores(sigmoid(z @ w), y).items():
             out[f"{key}_{name}"] = value
+    flat = np.full(len(y), constant)
+    out["brier_constant"], out["logloss_constant"] = brier(flat, y), log_loss(flat, y)
     return out
 
 
@@ -165,8 +172,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         "scenario": spec.name,
         "episodes": {"train": n, "heldout": n},
         "seed": args.seed,
-        "train": block(train.z, train.y, w_h, fit.weights),
-        "heldout": block(heldout.z, heldout.y, w_h, fit.weights),
+        "train": block(train.z, train.y, w_h, fit.weights, train.base_rate),
+        "heldout": block(heldout.z, heldout.y, w_h, fit.weights, train.base_rate),
         "ungated": {
             "train": {"n": train.ungated, "positive": train.ungated_positive},
             "heldout": {"n": heldout.ungated, "positive": heldout.ungated_positive},
@@ -198,7 +205,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             f"{name:8s} n={b['n']:7d} base rate {b['base_rate']:.4f} | brier "
             f"{b['brier_heuristic']:.4f} -> {b['brier_fitted']:.4f} | logloss "
             f"{b['logloss_heuristic']:.4f} -> {b['logloss_fitted']:.4f} | ece "
-            f"{b['ece_heuristic']:.4f} -> {b['ece_fitted']:.4f}"
+            f"{b['ece_heuristic']:.4f} -> {b['ece_fitted']:.4f} | constant: brier "
+            f"{b['brier_constant']:.4f}, logloss {b['logloss_constant']:.4f}"
         )
     print("weights  " + ", ".join(f"{k} {v:+.3f} ({e:.3f})" for k, v, e in
                                   zip(FEATURES, fit.weights, fit.std_errors, strict=True)))  # fmt: skip

@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from pedrisk_sumo.cli.fit_estimator import main
 from pedrisk_sumo.cli.run_sumo import main as run_sumo
@@ -18,7 +19,7 @@ from pedrisk_sumo.sumo.world import SumoStreetWorld
 
 SCRIPT = Path(__file__).resolve().parents[2] / "scripts" / "fit_estimator.py"
 KEYS = {"brier_heuristic", "brier_fitted", "logloss_heuristic", "logloss_fitted",
-        "ece_heuristic", "ece_fitted", "n", "base_rate"}  # fmt: skip
+        "ece_heuristic", "ece_fitted", "n", "base_rate", "brier_constant", "logloss_constant"}  # fmt: skip
 
 
 def test_files_contract_and_determinism(tmp_path, capsys):
@@ -31,6 +32,8 @@ def test_files_contract_and_determinism(tmp_path, capsys):
     for block in ("train", "heldout"):
         assert set(a[block]) >= KEYS and a[block]["n"] > 0
         assert 0 < a[block]["base_rate"] < 1
+    p = a["train"]["base_rate"]  # the constant predictor's Brier score on its own data: p (1 - p)
+    assert a["train"]["brier_constant"] == pytest.approx(p * (1 - p))
     assert (tmp_path / "a" / "reliability.png").stat().st_size > 5000
     config = load_controller_config(tmp_path / "a" / "weights.toml")
     assert np.allclose(config.estimator.weights.vector, a["fit"]["weights"])
