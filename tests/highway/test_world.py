@@ -162,11 +162,11 @@ def test_a_pedestrian_in_the_lane_is_hit_by_a_blind_ego_at_the_same_step_as_on_s
 
 @pytest.mark.parametrize("name", controller_names())
 def test_every_controller_drives_the_same_episode_on_highway_env_as_on_sumo(name, libsumo_session):
-    """sc1, seed 3 (the cruise controller hits a crosser; the others finish):
+    """sc1, seed 0 (the cruise controller hits a crosser; the others finish):
     the same outcome, end and state at every step, and the same track."""
-    sumo = run_episode("sc1", name, seed=3, session=libsumo_session)
+    sumo = run_episode("sc1", name, seed=0, session=libsumo_session)
     assert sumo.outcome == (COLLISION if name == "cruise" else FINISHED)  # the premise
-    highway = run_highway_episode("sc1", name, seed=3)
+    highway = run_highway_episode("sc1", name, seed=0)
     assert highway.controller == name and (highway.outcome, highway.collided_with) == (
         sumo.outcome,
         sumo.collided_with,

@@ -1,6 +1,7 @@
 """The SUMO adapter on real SUMO: physics, layout, collisions, determinism."""
 
 import dataclasses
+import math
 
 import pytest
 
@@ -123,14 +124,26 @@ def test_the_first_snapshot_shows_every_pedestrian_where_it_is_planned(libsumo_s
     plan before the first snapshot, so no jump is read as a walking speed."""
     spec = load_scenario("sc2")
     world = SumoStreetWorld(libsumo_session, spec)
+    lo, hi = spec.street.crosswalk_interval
+    exact = 0
     for seed in range(5):
         layout = generate(spec, seed)
         snap = world.reset(layout)
         planned = {p.id: snap.road.path.point(p.s, p.l) for p in layout.pedestrians}
         assert {q.id for q in snap.pedestrians} == set(planned)
+        plans = {p.id: p for p in layout.pedestrians}
         for q in snap.pedestrians:
+            p = plans[q.id]
+            if p.kind == SIDEWALK and lo - 1.0 <= p.s <= hi + 1.0:
+                # SUMO maps a sidewalk walker moved beside the zebra onto its
+                # walking area and shows it up to ~2 m off (docs/highway.md);
+                # the reader's speed gate keeps that from reading as a walk
+                assert math.dist((q.x, q.y), planned[q.id]) < 2.5
+                continue
             assert (q.x, q.y) == pytest.approx(planned[q.id], abs=1e-6)
+            exact += 1
         assert snap.road.speed_limit == spec.street.speed_limit_mps  # not netconvert's 8.33
+    assert exact > 200
 
 
 def _snapshots(world, layout, spec, steps):
