@@ -37,7 +37,14 @@ from pedrisk_sumo.cli.common import (
 from pedrisk_sumo.config import ConfigError
 from pedrisk_sumo.controllers.config import as_controller_config
 from pedrisk_sumo.core.estimator import EstimatorWeights
-from pedrisk_sumo.learning.logistic import brier, fit_logistic, log_loss, reliability, sigmoid
+from pedrisk_sumo.learning.logistic import (
+    auc,
+    brier,
+    fit_logistic,
+    log_loss,
+    reliability,
+    sigmoid,
+)
 from pedrisk_sumo.scenario.spec import load_scenario
 from pedrisk_sumo.seeding import episode_seed
 
@@ -52,7 +59,12 @@ PROG = "fit_estimator.py"
 
 
 def scores(p: np.ndarray, y: np.ndarray) -> dict:
-    return {"brier": brier(p, y), "logloss": log_loss(p, y), "ece": reliability(p, y, BINS).ece}
+    return {
+        "brier": brier(p, y),
+        "logloss": log_loss(p, y),
+        "ece": reliability(p, y, BINS).ece,
+        "auc": auc(p, y),
+    }
 
 
 def block(
@@ -205,7 +217,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             f"{name:8s} n={b['n']:7d} base rate {b['base_rate']:.4f} | brier "
             f"{b['brier_heuristic']:.4f} -> {b['brier_fitted']:.4f} | logloss "
             f"{b['logloss_heuristic']:.4f} -> {b['logloss_fitted']:.4f} | ece "
-            f"{b['ece_heuristic']:.4f} -> {b['ece_fitted']:.4f} | constant: brier "
+            f"{b['ece_heuristic']:.4f} -> {b['ece_fitted']:.4f} | auc "
+            f"{b['auc_heuristic']:.4f} -> {b['auc_fitted']:.4f} | constant: brier "
             f"{b['brier_constant']:.4f}, logloss {b['logloss_constant']:.4f}"
         )
     print("weights  " + ", ".join(f"{k} {v:+.3f} ({e:.3f})" for k, v, e in

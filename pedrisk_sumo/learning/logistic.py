@@ -95,6 +95,20 @@ def log_loss(p: np.ndarray, y: np.ndarray) -> float:
     return float(-np.mean(y * np.log(p) + (1.0 - y) * np.log(1.0 - p)))
 
 
+def auc(p: np.ndarray, y: np.ndarray) -> float:
+    """Area under the ROC curve: the chance that a random positive is scored
+    above a random negative (ties count half; Mann-Whitney U from average
+    ranks). Ranking only: a threshold policy's quality, not calibration."""
+    from scipy.stats import rankdata
+
+    p, y = np.asarray(p, dtype=float), np.asarray(y, dtype=bool)
+    n_pos, n_neg = int(y.sum()), int((~y).sum())
+    if not n_pos or not n_neg:
+        return float("nan")
+    ranks = rankdata(p)
+    return float((ranks[y].sum() - n_pos * (n_pos + 1) / 2.0) / (n_pos * n_neg))
+
+
 @dataclass(frozen=True)
 class Reliability:
     """Per bin of predicted probability: edges, count, mean prediction, observed rate."""

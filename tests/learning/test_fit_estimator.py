@@ -19,7 +19,7 @@ from pedrisk_sumo.sumo.world import SumoStreetWorld
 
 SCRIPT = Path(__file__).resolve().parents[2] / "scripts" / "fit_estimator.py"
 KEYS = {"brier_heuristic", "brier_fitted", "logloss_heuristic", "logloss_fitted",
-        "ece_heuristic", "ece_fitted", "n", "base_rate", "brier_constant", "logloss_constant"}  # fmt: skip
+        "ece_heuristic", "ece_fitted", "auc_heuristic", "auc_fitted", "n", "base_rate", "brier_constant", "logloss_constant"}  # fmt: skip
 
 
 def test_files_contract_and_determinism(tmp_path, capsys):

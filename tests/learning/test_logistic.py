@@ -4,7 +4,7 @@ from the sigmoid; the fit recovers the weights within its standard errors."""
 import numpy as np
 import pytest
 
-from pedrisk_sumo.learning.logistic import brier, fit_logistic, log_loss, reliability, sigmoid
+from pedrisk_sumo.learning.logistic import auc, brier, fit_logistic, log_loss, reliability, sigmoid
 
 TRUE_W = np.array([-2.0, 1.5, 0.8, -1.2, -0.7, 0.4])
 
@@ -61,6 +61,9 @@ def test_scores():
     assert rel.ece == pytest.approx(np.mean([0.1, 0.2, 0.2, 0.1]))
     perfect = reliability(np.full(1000, 0.3), (np.arange(1000) < 300).astype(float))
     assert perfect.ece == pytest.approx(0.0, abs=1e-12)
+    assert auc(p, y) == 1.0 and auc(1.0 - p, y) == 0.0
+    assert auc(np.array([0.1, 0.5, 0.5, 0.9]), y) == pytest.approx(0.875)  # one tie of four pairs
+    assert np.isnan(auc(p, np.ones(4)))
 
 
 def test_bad_input():
