@@ -210,6 +210,7 @@ def figures(per_controller: dict, scenario: str, out_dir: Path) -> list[Path]:
 
     # mt4 and full braking: mean with bootstrap ci95, median and quartiles
     fig, axes = plt.subplots(1, 2, figsize=(2 * width, 3.8), sharey=True)
+    tops = [0.1]
     for ax, key, title in (
         (axes[0], "mt4", "mt4: emergency braking while moving"),
         (axes[1], "full_brake", "full braking (>= 0.95 a_max)"),
@@ -237,34 +238,35 @@ def figures(per_controller: dict, scenario: str, out_dir: Path) -> list[Path]:
             label="median, quartiles",
         )
         ax.set(xticks=x, xticklabels=names, title=f"{title} ({scenario})")
-        top = max(
-            [
-                *(q for q in q3 if not math.isnan(q)),
-                *(m + e for m, e in zip(means, err[1], strict=True) if not math.isnan(m)),
-                0.1,
-            ]
-        )
-        ax.set_ylim(0, 1.3 * top)
+        tops += [q for q in q3 if not math.isnan(q)]
+        tops += [m + e for m, e in zip(means, err[1], strict=True) if not math.isnan(m)]
+    axes[0].set_ylim(0, 1.3 * max(tops))  # shared: both panels' bars and quartiles fit
     axes[0].set_ylabel("s per finished episode")
     axes[0].legend(loc="upper right", ncols=2, frameon=False, fontsize=8)
     save(fig, "mt4_ebrake.png")
 
-    # conflict classes: where the ego was, for its own stopping distances, at each step-out
+    # conflict classes: where the ego was, for its own stopping distances, at each
+    # step-out; the comfort class (most of them) only in the labels, so that the
+    # two that matter are readable
     fig, ax = plt.subplots(figsize=(width, 3.8))
-    bottom = np.zeros(len(names))
-    for key, color in (
-        ("danger", "tab:red"),
-        ("discomfort", "tab:orange"),
-        ("comfort", "tab:green"),
+    conflicts = [per_controller[c]["conflicts"] for c in names]
+    for offset, key, color, text in (
+        (-0.2, "danger", "tab:red", "danger: inside d_stop,min"),
+        (0.2, "discomfort", "tab:orange", "discomfort: inside d_stop,comfort"),
     ):
-        counts = np.array([per_controller[c]["conflicts"][key] for c in names], dtype=float)
-        bars = ax.bar(x, counts, 0.6, bottom=bottom, color=color, label=key)
-        ax.bar_label(bars, labels=[f"{int(n)}" for n in counts], label_type="center", fontsize=8)
-        bottom += counts
-    ax.set_ylim(0, 1.2 * max([*bottom, 1]))
-    ax.set(xticks=x, xticklabels=names, ylabel="step-outs ahead of the ego (all episodes)")
-    ax.set_title(f"step-outs by the ego's stopping distance then ({scenario})")
-    ax.legend(loc="upper left", ncols=3, frameon=False, fontsize=8)
+        counts = [k[key] for k in conflicts]
+        bars = ax.bar(x + offset, counts, 0.4, color=color, label=text)
+        ax.bar_label(bars, labels=[f"{n}" for n in counts], fontsize=8, padding=2)
+    top = max([k[key] for k in conflicts for key in ("danger", "discomfort")] + [1])
+    ax.set_ylim(0, 1.25 * top)
+    ax.set_xticks(x)
+    ax.set_xticklabels(
+        [f"{c}\n{k['comfort']} comfort" for c, k in zip(names, conflicts, strict=True)],
+        fontsize=8,
+    )
+    ax.set_ylabel("step-outs ahead of the ego (all episodes)")
+    ax.set_title(f"step-outs inside the ego's stopping distances ({scenario})")
+    ax.legend(loc="upper right", frameon=False, fontsize=8)
     save(fig, "conflict_classes.png")
 
     # safety against travel time; failed yields already include the pedestrians hit
