@@ -116,3 +116,29 @@ def test_sweep_figure_plots_the_swept_key_and_rejects_others(tmp_path, capsys):
     _sweep_point(tmp_path, 2, 0.5, mt3=5)  # a second key varies: two points at 0.5
     assert sweep_figure([str(tmp_path), "--key", key]) == 2
     assert "points share values" in capsys.readouterr().err
+
+
+def _summary(folder, scenario, names):
+    per = {
+        c: {"mt1": {"successful": 90, "unsuccessful": 10}, "mt2": {"mean": -1.0, "std": 0.5},
+            "mt3": 950, "mt4": {"mean": 0.2, "std": 0.1}, "collisions": 50,
+            "travel_time": {"mean": 30.0}}
+        for c in names
+    }  # fmt: skip
+    folder.mkdir(parents=True)
+    (folder / "summary.json").write_text(json.dumps({"scenario": scenario, "controllers": per}))
+
+
+def test_paper_table_puts_the_papers_cells_beside_a_runs(tmp_path, capsys):
+    from pedrisk_sumo.cli.paper_table import main as paper_table
+
+    _summary(tmp_path / "a", "sc2", ("b1", "oracle"))
+    _summary(tmp_path / "b", "sc2", ("proposed",))
+    assert paper_table([str(tmp_path / "a"), f"fitted={tmp_path / 'b'}"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0] == "| sc2 | b1 | b1 paper | oracle | proposed (fitted) | proposed paper |"
+    assert lines[2] == "| mt1 (ok/failed) | 90/10 | 7482/1811 | 90/10 | 90/10 | 9911/1294 |"
+    assert lines[3] == "| failed share | 0.100 | 0.195 | 0.100 | 0.100 | 0.115 |"
+    _summary(tmp_path / "c", "sc1", ("b1",))
+    assert paper_table([str(tmp_path / "a"), str(tmp_path / "c")]) == 2
+    assert "several scenarios" in capsys.readouterr().err

@@ -1,0 +1,101 @@
+"""``paper_table.py``: runs' Table II rows beside the paper's.
+
+Each argument is a run's output folder (its ``summary.json``), optionally
+labelled ``LABEL=DIR``; all must be of one scenario. Prints a Markdown table:
+for every controller of every run, its mt1 (successful / unsuccessful, and
+the unsuccessful share), mt2, mt3, mt4, collisions and travel time, and, for
+B1-B3 and the proposed controller, the paper's cells beside them
+(``batch/paper.py``; the paper prints no collisions or travel times). Every
+number is the run's summary.json, recomputable from its episodes.csv
+(docs/metrics.md).
+
+Exit status: 0; 2 bad input (no summary.json, mixed scenarios, a scenario the
+paper does not have).
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from pedrisk_sumo.batch.paper import TABLE_II
+from pedrisk_sumo.cli.common import BAD_INPUT, Parser, UsageError, usage_error
+
+PROG = "paper_table.py"
+ROWS = ("mt1 (ok/failed)", "failed share", "mt2 (mean, std)", "mt3 finishes", "mt4 (mean, std) [s]",
+        "collisions", "travel time [s]")  # fmt: skip
+
+
+def _ours(s: dict) -> list[str]:
+    ok, bad = s["mt1"]["successful"], s["mt1"]["unsuccessful"]
+    share = f"{bad / (ok + bad):.3f}" if ok + bad else "-"
+    t = s["travel_time"]["mean"]
+    return [
+        f"{ok}/{bad}",
+        share,
+        f"({s['mt2']['mean']:.2f}, {s['mt2']['std']:.2f})",
+        f"{s['mt3']}",
+        f"({s['mt4']['mean']:.2f}, {s['mt4']['std']:.2f})",
+        f"{s['collisions']}",
+        "-" if t is None else f"{t:.1f}",
+    ]
+
+
+def _paper(p: dict) -> list[str]:
+    ok, bad = p["mt1"]["successful"], p["mt1"]["unsuccessful"]
+    return [
+        f"{ok}/{bad}",
+        f"{bad / (ok + bad):.3f}",
+        f"({p['mt2']['mean']:.2f}, {p['mt2']['std']:.2f})",
+        f"{p['mt3']}",
+        f"({p['mt4']['mean']:.2f}, {p['mt4']['std']:.2f})",
+        "-",
+        "-",
+    ]
+
+
+def table(runs: Sequence[tuple[str, dict]]) -> str:
+    """The Markdown table of ``runs``: (label, summary.json) of one scenario."""
+    scenarios = {doc["scenario"] for _, doc in runs}
+    if len(scenarios) != 1:
+        raise UsageError(f"runs of several scenarios: {sorted(scenarios)}")
+    scenario = scenarios.pop()
+    if scenario not in TABLE_II:
+        raise UsageError(f"{scenario}: not one of the paper's scenarios {sorted(TABLE_II)}")
+    heads, columns = [], []
+    for label, doc in runs:
+        for c, s in doc["controllers"].items():
+            heads.append(f"{c}{f' ({label})' if label else ''}")
+            columns.append(_ours(s))
+            if c in TABLE_II[scenario]:
+                heads.append(f"{c} paper")
+                columns.append(_paper(TABLE_II[scenario][c]))
+    lines = [f"| {scenario} | " + " | ".join(heads) + " |", "|---" * (len(heads) + 1) + "|"]
+    for k, name in enumerate(ROWS):
+        lines.append(f"| {name} | " + " | ".join(col[k] for col in columns) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def _run(arg: str) -> tuple[str, dict]:
+    label, _, folder = arg.rpartition("=")
+    path = Path(folder) / "summary.json"
+    if not path.is_file():
+        raise UsageError(f"{folder}: no summary.json (not a run's output folder)")
+    return label, json.loads(path.read_text())
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    p = Parser(prog=PROG, description=__doc__.splitlines()[0])
+    p.add_argument("runs", nargs="+", help="run folders, each DIR or LABEL=DIR")
+    try:
+        args = p.parse_args(argv)
+        print(table([_run(a) for a in args.runs]), end="")
+    except (*BAD_INPUT, OSError, ValueError) as exc:
+        return usage_error(PROG, exc)
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
