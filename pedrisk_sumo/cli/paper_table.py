@@ -28,32 +28,26 @@ ROWS = ("mt1 (ok/failed)", "failed share", "mt2 (mean, std)", "mt3 finishes", "m
         "collisions", "travel time [s]")  # fmt: skip
 
 
-def _ours(s: dict) -> list[str]:
-    ok, bad = s["mt1"]["successful"], s["mt1"]["unsuccessful"]
-    share = f"{bad / (ok + bad):.3f}" if ok + bad else "-"
-    t = s["travel_time"]["mean"]
+def _cells(row: dict) -> list[str]:
+    """mt1, the failed share, mt2, mt3, mt4 of a summary's controller or of
+    Table II's (both have the same keys)."""
+    ok, bad = row["mt1"]["successful"], row["mt1"]["unsuccessful"]
     return [
         f"{ok}/{bad}",
-        share,
-        f"({s['mt2']['mean']:.2f}, {s['mt2']['std']:.2f})",
-        f"{s['mt3']}",
-        f"({s['mt4']['mean']:.2f}, {s['mt4']['std']:.2f})",
-        f"{s['collisions']}",
-        "-" if t is None else f"{t:.1f}",
+        f"{bad / (ok + bad):.3f}" if ok + bad else "-",
+        f"({row['mt2']['mean']:.2f}, {row['mt2']['std']:.2f})",
+        f"{row['mt3']}",
+        f"({row['mt4']['mean']:.2f}, {row['mt4']['std']:.2f})",
     ]
+
+
+def _ours(s: dict) -> list[str]:
+    t = s["travel_time"]["mean"]
+    return [*_cells(s), f"{s['collisions']}", "-" if t is None else f"{t:.1f}"]
 
 
 def _paper(p: dict) -> list[str]:
-    ok, bad = p["mt1"]["successful"], p["mt1"]["unsuccessful"]
-    return [
-        f"{ok}/{bad}",
-        f"{bad / (ok + bad):.3f}",
-        f"({p['mt2']['mean']:.2f}, {p['mt2']['std']:.2f})",
-        f"{p['mt3']}",
-        f"({p['mt4']['mean']:.2f}, {p['mt4']['std']:.2f})",
-        "-",
-        "-",
-    ]
+    return [*_cells(p), "-", "-"]  # the paper prints no collisions or travel times
 
 
 def table(runs: Sequence[tuple[str, dict]]) -> str:
