@@ -94,7 +94,12 @@ def yield_targets(
     s_all, lat_all = path.project_many([(q.x, q.y) for q in pedestrians])
     for q, s, lat in zip(pedestrians, s_all.tolist(), lat_all.tolist(), strict=True):
         ahead = s - q.radius - ego.s
-        if ahead < -2.0 * q.radius or ahead > horizon_m:  # its far side is behind the front bumper
+        # Behind the front bumper: a committed pedestrian stays a target until
+        # its far side is behind it (an ongoing yield is not cut); a new one
+        # only while its centre is not, since one further back can only meet
+        # the flank, which braking cannot prevent.
+        behind = 2.0 * q.radius if q.id == committed else q.radius
+        if ahead < -behind or ahead > horizon_m:
             continue
         h = path.heading(s)
         v_lat = -math.sin(h) * q.vx + math.cos(h) * q.vy

@@ -66,3 +66,19 @@ def test_a_committed_pedestrian_is_released_once_it_has_crossed():
     # the walker leaves the corridor before even the fastest passage arrives
     snap = scene(ego_s=10.0, speed=8.0, pedestrians=[ped("p", 30.0, HALF - 0.1, vy=1.5)])
     assert targets(snap, committed="p") == ()
+
+
+def test_a_new_pedestrian_whose_centre_is_behind_the_front_bumper_is_not_a_target():
+    # a gap acceptor stepping towards the front corner of an ego creeping at
+    # 1 m/s: once its centre is behind the bumper it can only meet the flank,
+    # which braking cannot prevent; a yield already begun is kept until its
+    # far side is behind the bumper
+    def at(s):
+        return scene(ego_s=10.0, speed=1.0, pedestrians=[ped("p", s, -1.0, vy=1.5)])
+
+    assert [t.id for t in targets(at(10.05))] == ["p"]  # centre ahead of the bumper
+    behind = at(9.8)  # ahead = -0.45: centre 0.2 m behind, far side ahead
+    assert targets(behind) == ()
+    (t,) = targets(behind, committed="p")
+    assert t.ahead == pytest.approx(-0.45)
+    assert targets(at(9.7), committed="p") == ()  # far side behind too
