@@ -23,7 +23,7 @@ from SUMO's FCD output):
   ``standstill_emergency_s``, seconds in the emergency state while standing.
 - Decision quality: ``state_changes`` (steps whose controller state differs
   from the step before) and ``emergency_blips`` (pedestrians failed with a
-  single emergency step).
+  single emergency step, unless it is the step that collided with them).
 - Conflict classes: every crossing pedestrian's step-out ahead of the ego,
   classed by the ego's distance to its crossing line against the ego's own
   d_stop,min and d_stop,comfort at its speed at that moment (the controller's
@@ -73,7 +73,8 @@ class EpisodeMetrics:
     full_brake_s: float  #: realised deceleration >= FULL_BRAKE_FRACTION a_max [s]
     standstill_emergency_s: float  #: emergency state while standing [s]
     state_changes: int  #: steps whose controller state differs from the step before
-    emergency_blips: int  #: pedestrians failed with a single emergency step
+    #: pedestrians failed with a single emergency step (not the collision step)
+    emergency_blips: int
     conflicts_comfort: int  #: step-outs beyond the ego's d_stop,comfort
     conflicts_discomfort: int  #: step-outs between d_stop,min and d_stop,comfort
     conflicts_danger: int  #: step-outs inside the ego's d_stop,min
@@ -109,6 +110,24 @@ def conflict_class(step_out: StepOut, config: ControllerConfig, dt: float) -> st
     if step_out.distance < zones.d_stop_comfort:
         return "discomfort"
     return "comfort"
+
+
+def _blips(result: EpisodeResult, emergency_steps: Counter[str | None]) -> int:
+    """Pedestrians failed with a single emergency step, except the one hit
+    whose single emergency step is the collision step (the episode's last):
+    that step is the late reaction to the collision, not a blip."""
+    last = result.steps[-1] if result.steps else None
+    hit_at_last = (
+        last is not None
+        and result.collided_with is not None
+        and last.emergency
+        and last.target == result.collided_with
+    )
+    return sum(
+        1
+        for pid, n in emergency_steps.items()
+        if pid is not None and n == 1 and not (hit_at_last and pid == result.collided_with)
+    )
 
 
 def episode_metrics(
@@ -160,7 +179,7 @@ def episode_metrics(
         full_brake_s=round(full * dt, 9),
         standstill_emergency_s=round(standing * dt, 9),
         state_changes=changes,
-        emergency_blips=sum(1 for pid, n in emergency_steps.items() if pid is not None and n == 1),
+        emergency_blips=_blips(result, emergency_steps),
         conflicts_comfort=classes["comfort"],
         conflicts_discomfort=classes["discomfort"],
         conflicts_danger=classes["danger"],

@@ -93,6 +93,19 @@ def test_state_changes_and_emergency_blips():
     assert (m.yields_ok, m.yields_failed) == (1, 1)
 
 
+def test_the_collision_step_alone_is_not_a_blip():
+    # the only emergency step for the pedestrian hit is the collision step
+    hit = [step(0.1, -1.0, "a"), step(0.2, -6.8, "a", True, gap=0.0)]
+    m = episode_metrics(result(hit, COLLISION, "a"), DEFAULT)
+    assert m.emergency_blips == 0 and m.yields_failed == 1
+    # a single emergency step earlier, for someone else, or without the hit, still is
+    early = [step(0.1, -6.8, "a", True), step(0.2, -1.0, "a", gap=0.0)]
+    assert episode_metrics(result(early, COLLISION, "a"), DEFAULT).emergency_blips == 1
+    other = [step(0.1, -1.0, "a"), step(0.2, -6.8, "b", True, gap=0.0)]
+    assert episode_metrics(result(other, COLLISION, "a"), DEFAULT).emergency_blips == 1
+    assert episode_metrics(result(hit), DEFAULT).emergency_blips == 1
+
+
 def test_summary_has_the_distributions_of_skewed_times():
     eps = [
         episode_metrics(result([step(0.1, -6.8, "a", True)] * k + [step(1.0, 0.0)]), DEFAULT)
