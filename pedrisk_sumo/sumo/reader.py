@@ -25,7 +25,12 @@ around the ego, on any net, with as few TraCI calls as the data allow:
   :data:`PLAUSIBLE_PED_SPEED_MPS` is
   SUMO re-placing a person, and its velocity keeps its last value. Persons are
   read :data:`PERSON_READ_MARGIN_M` beyond the sensor range, so one walking
-  into range has had its displacement measured before it is reported.
+  into range has had its displacement measured before it is reported. An
+  adapter that places every person itself may pass where it placed them
+  (:meth:`SumoReader.snapshot`'s ``placed``): a person's displacement is then
+  measured between its placements, not SUMO's positions, which SUMO may show
+  up to 2 m off for a step on a walking area (a jump that, below the plausible
+  speed, would read as a sideways dash); positions stay SUMO's.
 - **path**: a :class:`PathSource`:
   :class:`~pedrisk_sumo.sumo.route_window.RouteWindow` follows the ego's
   route on any net (the lane shapes of a window of lanes around the ego, kerbs,
@@ -45,7 +50,7 @@ Variables are named by ``traci.constants`` (libsumo uses the same numbers).
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from typing import Any, Protocol
 
 import traci.constants as tc
@@ -230,8 +235,12 @@ class SumoReader:
         return self._path
 
     # -- one step -----------------------------------------------------------
-    def snapshot(self) -> Snapshot:
-        """The world around the ego now (the ego must be in the simulation)."""
+    def snapshot(self, placed: Mapping[str, tuple[float, float]] | None = None) -> Snapshot:
+        """The world around the ego now (the ego must be in the simulation).
+
+        ``placed``: where the adapter put persons for this step (x, y), for
+        those it moves itself; their velocities come from the displacement of
+        these placements (module docstring)."""
         conn, ego = self._conn, self._ego
         read = self._read if self._read is not None else self._objects.read()
         self._read = None
@@ -264,7 +273,7 @@ class SumoReader:
             step_length=self._dt,
             ego=ego_view,
             vehicles=self._vehicles(vehicles, (x, y)),  # the front bumper's centre
-            pedestrians=self._pedestrians(persons, (x, y), now),
+            pedestrians=self._pedestrians(persons, (x, y), now, placed),
             road=road,
             crosswalks=self._path.crosswalks,
             traffic=traffic,
@@ -309,7 +318,11 @@ class SumoReader:
         return self._radii[pid]
 
     def _pedestrians(
-        self, results: dict, front: tuple[float, float], now: float
+        self,
+        results: dict,
+        front: tuple[float, float],
+        now: float,
+        placed: Mapping[str, tuple[float, float]] | None = None,
     ) -> tuple[PedestrianView, ...]:
         """Every person within range who is not riding, with the velocity rule above.
         A person read as on the last step (the same two positions, SUMO's same
@@ -318,8 +331,10 @@ class SumoReader:
         dt = 0.0 if first else now - self._persons_time
         if abs(dt - self._dt) < 1e-9:  # one step: the step length, not the difference's rounding
             dt = self._dt
-        # Each person's last reading: (position, the reading before, dt, SUMO's speed
-        # and angle if trusted, view); with a range, the positions of all persons read.
+        # Each person's last reading: (position, the tracked position before, dt,
+        # SUMO's speed and angle if trusted, view, tracked position: its placement
+        # if given, else its position); with a range, the tracked positions of all
+        # persons read.
         views, made, out, hypot = self._ped_views, {}, [], math.hypot
         fx, fy = front
         reach = None if math.isinf(self._range) else self._range
@@ -331,11 +346,12 @@ class SumoReader:
             if riding is not None and raw[riding]:
                 continue
             xy = raw[position]
+            track = xy if placed is None else placed.get(pid, xy)
             cached = views.get(pid)
             if positions is None:  # every person is reported, so its last reading is its view's
-                before = None if first or cached is None else cached[0]
+                before = None if first or cached is None else cached[5]
             else:
-                positions[pid] = xy
+                positions[pid] = track
                 before = None if first else last.get(pid)
                 radius = radius_all or self._radius(pid)
                 if hypot(xy[0] - fx, xy[1] - fy) > reach + radius:
@@ -344,6 +360,7 @@ class SumoReader:
             if (
                 cached is None
                 or cached[0] != xy
+                or cached[5] != track
                 or cached[1] != before
                 or cached[2] != dt
                 or cached[3] != sumo
@@ -352,7 +369,7 @@ class SumoReader:
                 radius = radius_all or self._radius(pid)
                 moved = before is not None and dt > 0.0
                 if moved:
-                    mx, my = (x - before[0]) / dt, (y - before[1]) / dt
+                    mx, my = (track[0] - before[0]) / dt, (track[1] - before[1]) / dt
                     moved = hypot(mx, my) <= PLAUSIBLE_PED_SPEED_MPS  # else re-placed
                 if moved and not trust:
                     vx, vy = mx, my
@@ -365,7 +382,8 @@ class SumoReader:
                         vx, vy = mx, my
                 else:
                     vx, vy = 0.0, 0.0  # no displacement yet: a person just placed stands
-                cached = (xy, before, dt, sumo, PedestrianView(pid, x, y, vx, vy, radius))
+                view = PedestrianView(pid, x, y, vx, vy, radius)
+                cached = (xy, before, dt, sumo, view, track)
             made[pid] = cached
             out.append(cached[4])
         self._persons, self._persons_time, self._ped_views = positions, now, made

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import contextlib
 import math
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -185,7 +185,7 @@ class SumoStreetWorld:
             # plan; moved now, the first snapshot shows it where it is planned
             # (else the first step reads a jump of 3-6 m as a walking speed).
             self._move(plan.id, x, y)
-            self._placed[plan.id] = (x, y)
+            self._placed[plan.id] = (float(x), float(y))
         conn.simulationStep()
         conn.vehicle.setSpeedMode(EGO_ID, SPEED_MODE_RAW)
         conn.vehicle.setLaneChangeMode(EGO_ID, 0)
@@ -203,14 +203,21 @@ class SumoStreetWorld:
             None,  # the whole street
             path=FixedPath(self._road, self._crosswalks),
             person_radius_m=spec.pedestrians.radius_m,
-            trust_sumo_speed=False,  # every person is placed here, by moveToXY
+            trust_sumo_speed=False,  # every person is placed here, by moveToXY (placed=)
             traffic=False,
         )
         # A parked car's stop lasts 1e7 s, longer than any episode: read once.
         self._reader.hold(car.id for car in layout.parked)
         if self._reader.status() != READING:
             raise SumoSetupError("the ego is not in the simulation")
-        return self._reader.snapshot()
+        return self._reader.snapshot(self._placed)
+
+    @property
+    def placed(self) -> Mapping[str, tuple[float, float]]:
+        """Where each person was last put (x, y): the reader measures their
+        velocities between these, not SUMO's positions (which SUMO may show
+        off the placement for a step on a walking area)."""
+        return self._placed
 
     def _define_types(self, conn: Any) -> None:
         ego, parking, peds = self._spec.ego, self._spec.parking, self._spec.pedestrians
@@ -294,7 +301,8 @@ class SumoStreetWorld:
         for p in positions:
             known = plan_xy.get(p.id)
             if known is None or known[0] != p.s or known[1] != p.l:
-                xy = path.point(p.s, p.l)
+                x, y = path.point(p.s, p.l)
+                xy = (float(x), float(y))  # plain floats: the reader's velocities are made of them
                 plan_xy[p.id] = (p.s, p.l, xy)
                 placed[p.id] = xy
         move, radius = self._conn.person.moveToXY, _PERSON_MATCH_RADIUS_M
@@ -308,7 +316,7 @@ class SumoStreetWorld:
         """Advance SUMO one step; None once the ego has left the street (arrived)."""
         self._conn.simulationStep()
         if self._reader.status() == READING:
-            return self._reader.snapshot()
+            return self._reader.snapshot(self._placed)
         if EGO_ID in self._conn.simulation.getArrivedIDList():
             return None
         raise SumoSetupError("the ego disappeared from the simulation without arriving")

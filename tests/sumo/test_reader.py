@@ -207,7 +207,7 @@ def test_reading_every_object_by_subscription_equals_reading_it_by_context():
             if episode.done:
                 break
             assert reader.status() == "reading"
-            mine = reader.snapshot()
+            mine = reader.snapshot(world.placed)  # velocities between placements, as the world's
             compared += 1
             assert set(world.conn.vehicle.getAllSubscriptionResults()) == {EGO_ID}  # cars held
             assert (mine.time, mine.step_length, mine.ego) == (
@@ -221,3 +221,32 @@ def test_reading_every_object_by_subscription_equals_reading_it_by_context():
                 assert mine.pedestrians == snap.pedestrians
         reader.close()
     assert compared > 100
+
+
+def test_placements_give_the_velocity_of_a_person_sumo_shows_off_for_a_step(conn):
+    """An adapter that places persons itself passes where it put them: SUMO
+    showing one 0.5 m off its placement for a step (as it does on walking
+    areas) is no sideways dash; without the placements it reads as one."""
+    add_ego(conn)
+    conn.person.add("walker", "j00-j10", 40.0)
+    conn.person.appendWaitingStage("walker", 1.0e4)
+    planned = SumoReader(conn, "ego", None, person_radius_m=0.25, trust_sumo_speed=False, traffic=False)  # fmt: skip
+    plain = SumoReader(conn, "ego", None, person_radius_m=0.25, trust_sumo_speed=False, traffic=False)  # fmt: skip
+    dt = conn.simulation.getDeltaT()
+    velocities = []
+    for k in range(6):
+        x, y = 40.0 + WALK_MPS * dt * k, SIDEWALK_Y
+        off = 0.5 if k == 3 else 0.0  # SUMO's mapping: towards the road, for one step
+        conn.person.moveToXY("walker", "", x, y + off, keepRoute=2)
+        conn.simulationStep()
+        for reader in (planned, plain):
+            assert reader.status() == "reading"
+        mine = planned.snapshot({"walker": (x, y)})
+        theirs = plain.snapshot()
+        (p,) = mine.pedestrians
+        (q,) = theirs.pedestrians
+        assert (p.x, p.y) == (q.x, q.y)  # positions stay SUMO's
+        velocities.append(((p.vx, p.vy), (q.vx, q.vy)))
+    for (vx, vy), _ in velocities[1:]:
+        assert vx == pytest.approx(WALK_MPS, abs=1e-6) and vy == pytest.approx(0.0, abs=1e-6)
+    assert velocities[3][1][1] == pytest.approx(0.5 / dt, abs=0.05)  # the plain reader's dash
