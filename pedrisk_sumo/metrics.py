@@ -112,22 +112,53 @@ def conflict_class(step_out: StepOut, config: ControllerConfig, dt: float) -> st
     return "comfort"
 
 
-def _blips(result: EpisodeResult, emergency_steps: Counter[str | None]) -> int:
-    """Pedestrians failed with a single emergency step, except the one hit
-    whose single emergency step is the collision step (the episode's last):
-    that step is the late reaction to the collision, not a blip."""
-    last = result.steps[-1] if result.steps else None
+#: How a blip's single emergency step ended (:func:`blip_ends`): the ego stood
+#: still after it, the pedestrian was no longer to be yielded (it left the
+#: corridor or passed behind the front bumper), or the emergency was released
+#: with the ego moving and its pedestrian still ahead (chatter; the default
+#: FSM's hold rules it out, e7 as printed allows it).
+BLIP_STOPPED, BLIP_GONE, BLIP_RELEASED = "stopped", "pedestrian gone", "released"
+
+
+def blip_ends(result: EpisodeResult) -> list[tuple[str, str]]:
+    """(pedestrian, how it ended) for every emergency blip of an episode.
+
+    A blip is a pedestrian failed with a single emergency step, except the one
+    hit whose single emergency step is the collision step (the episode's
+    last): that step is the late reaction to the collision, not a blip. The
+    step after the blip's says how it ended (:data:`BLIP_STOPPED`,
+    :data:`BLIP_GONE`, :data:`BLIP_RELEASED`); a blip on the episode's last
+    step ended with the episode (``"episode ended"``)."""
+    steps = result.steps
+    first: dict[str, int] = {}
+    count: Counter[str] = Counter()
+    for i, step in enumerate(steps):
+        if step.emergency and step.target is not None:
+            count[step.target] += 1
+            first.setdefault(step.target, i)
+    last = steps[-1] if steps else None
     hit_at_last = (
         last is not None
         and result.collided_with is not None
         and last.emergency
         and last.target == result.collided_with
     )
-    return sum(
-        1
-        for pid, n in emergency_steps.items()
-        if pid is not None and n == 1 and not (hit_at_last and pid == result.collided_with)
-    )
+    ends = []
+    for pid, n in count.items():
+        if n != 1 or (hit_at_last and pid == result.collided_with):
+            continue
+        i = first[pid]
+        if i + 1 == len(steps):
+            ends.append((pid, "episode ended"))
+            continue
+        after = steps[i + 1]
+        if after.target != pid:
+            ends.append((pid, BLIP_GONE))
+        elif after.speed <= MOVING_MPS:
+            ends.append((pid, BLIP_STOPPED))
+        else:
+            ends.append((pid, BLIP_RELEASED))
+    return ends
 
 
 def episode_metrics(
@@ -139,7 +170,6 @@ def episode_metrics(
     config = config or ControllerConfig()
     a_max_mps2 = config.zones.a_max_mps2
     yielded, failed = set(), set()
-    emergency_steps: Counter[str | None] = Counter()
     decel = []
     moving = standing = full = changes = 0
     full_brake = -FULL_BRAKE_FRACTION * a_max_mps2
@@ -148,7 +178,6 @@ def episode_metrics(
         if step.target is not None:
             (failed if step.emergency else yielded).add(step.target)
         if step.emergency:
-            emergency_steps[step.target] += 1
             if step.start_speed > MOVING_MPS:
                 moving += 1
             else:
@@ -179,7 +208,7 @@ def episode_metrics(
         full_brake_s=round(full * dt, 9),
         standstill_emergency_s=round(standing * dt, 9),
         state_changes=changes,
-        emergency_blips=_blips(result, emergency_steps),
+        emergency_blips=len(blip_ends(result)),
         conflicts_comfort=classes["comfort"],
         conflicts_discomfort=classes["discomfort"],
         conflicts_danger=classes["danger"],

@@ -142,3 +142,24 @@ def test_paper_table_puts_the_papers_cells_beside_a_runs(tmp_path, capsys):
     _summary(tmp_path / "c", "sc1", ("b1",))
     assert paper_table([str(tmp_path / "a"), str(tmp_path / "c")]) == 2
     assert "several scenarios" in capsys.readouterr().err
+
+
+def test_blips_replays_the_rows_and_reports_a_disagreement(tmp_path, capsys):
+    from pedrisk_sumo.cli.blips import main as blips
+
+    assert blips([str(tmp_path)]) == 2
+    assert "no run.json (not a run_sumo.py results folder)" in capsys.readouterr().err
+    out = run("--scenario", "sc1", "--episodes", "1", "--controllers", "proposed",
+              "--out", str(tmp_path / "r"), "--quiet")  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    episodes = tmp_path / "r" / "episodes.csv"
+    text = episodes.read_text().splitlines()
+    column = text[0].split(",").index("emergency_blips")
+    assert text[1].split(",")[column] == "0"
+    assert blips([str(tmp_path / "r")]) == 0
+    assert "0 episodes with blips replayed" in capsys.readouterr().out
+    cells = text[1].split(",")
+    cells[column] = "1"  # a row the replay cannot reproduce
+    episodes.write_text("\n".join([text[0], ",".join(cells)]) + "\n")
+    assert blips([str(tmp_path / "r")]) == 1
+    assert "proposed episode 0: replay has 0 blips, the row 1" in capsys.readouterr().out

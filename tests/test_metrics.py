@@ -6,7 +6,14 @@ import pytest
 from pedrisk_sumo.controllers import ControllerConfig
 from pedrisk_sumo.core.record import COLLISION, FINISHED, EpisodeResult, StepOut, StepRecord
 from pedrisk_sumo.core.zones import RiskZones, ZoneParams
-from pedrisk_sumo.metrics import episode_metrics, summarize
+from pedrisk_sumo.metrics import (
+    BLIP_GONE,
+    BLIP_RELEASED,
+    BLIP_STOPPED,
+    blip_ends,
+    episode_metrics,
+    summarize,
+)
 
 
 def step(t, a, target=None, emergency=False, gap=3.0, state="x", start_speed=8.0):
@@ -104,6 +111,22 @@ def test_the_collision_step_alone_is_not_a_blip():
     other = [step(0.1, -1.0, "a"), step(0.2, -6.8, "b", True, gap=0.0)]
     assert episode_metrics(result(other, COLLISION, "a"), DEFAULT).emergency_blips == 1
     assert episode_metrics(result(hit), DEFAULT).emergency_blips == 1
+
+
+def test_blip_ends_say_how_the_single_emergency_step_ended():
+    stops = [step(0.1, -1.0, "a", True), dataclasses.replace(step(0.2, 0.0, "a"), speed=0.0)]
+    gone = [step(0.1, -6.0, "b", True), step(0.2, -6.0, None)]
+    released = [step(0.1, -6.0, "c", True), step(0.2, -3.0, "c")]
+    cut = [step(0.1, 0.0, "d"), step(0.2, -6.0, "d", True)]
+    held = [step(0.1, -6.0, "e", True), step(0.2, -6.0, "e", True), step(0.3, 0.0, "e")]
+    assert blip_ends(result(stops)) == [("a", BLIP_STOPPED)]
+    assert blip_ends(result(gone)) == [("b", BLIP_GONE)]
+    assert blip_ends(result(released)) == [("c", BLIP_RELEASED)]
+    assert blip_ends(result(cut)) == [("d", "episode ended")]
+    assert blip_ends(result(cut, COLLISION, "d")) == []  # the collision step
+    assert blip_ends(result(held)) == []
+    both = stops + gone
+    assert episode_metrics(result(both), DEFAULT).emergency_blips == len(blip_ends(result(both)))
 
 
 def test_summary_has_the_distributions_of_skewed_times():
