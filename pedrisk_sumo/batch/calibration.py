@@ -12,7 +12,10 @@ four cells:
 The residual of a cell is (simulated - paper) / tolerance; the loss is the sum
 of the squared residuals. The tolerances are the differences the fit should
 resolve, chosen here at about the spread between the paper's B2 and B3 in sc2
-(docs/calibration.md), and well above the sampling noise of 1000 episodes.
+(docs/calibration.md), and well above the sampling noise of 1000 episodes
+except for sc1's failed shares (about 1.2 tolerances: sc1 has some 0.25
+yields per episode); :func:`cell_errors` gives every cell's standard error
+(``calibrate.py --check`` prints them beside the residuals).
 """
 
 from __future__ import annotations
@@ -20,7 +23,8 @@ from __future__ import annotations
 import itertools
 import json
 import math
-from collections.abc import Mapping
+import statistics
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -67,6 +71,42 @@ def residuals(summaries: Mapping[str, Mapping[str, Mapping]]) -> dict[tuple[str,
             for key, tol in TOLERANCE.items():
                 out[(scenario, c, key)] = (sim[key] - paper[key]) / tol
     return out
+
+
+def cell_errors(rows: Sequence[Mapping[str, str]]) -> dict[str, float]:
+    """The standard errors of the four cells of one controller, from its
+    episodes.csv rows (:func:`cells` computes the cells themselves).
+
+    The episodes are the sampling units: the failed share (unsuccessful over
+    all yields of the finished episodes) and the yields per finished episode
+    are ratios of sums over them (the delta method: the spread of
+    ``failed - share * yields`` over the episodes), the finish rate a binomial
+    proportion, mt4 a mean over the finished episodes. NaN where a cell has
+    no data (no finished episode, no yield)."""
+    finished = [r for r in rows if int(r["finished"])]
+    n, n_f = len(rows), len(finished)
+    yields = [int(r["yields_ok"]) + int(r["yields_failed"]) for r in finished]
+    failed = [int(r["yields_failed"]) for r in finished]
+    ebrake = [float(r["ebrake_time_s"]) for r in finished]
+
+    def sd(values: Sequence[float]) -> float:
+        return statistics.stdev(values) if len(values) > 1 else math.nan
+
+    total = sum(yields)
+    share = sum(failed) / total if total else math.nan
+    rate = n_f / n if n else math.nan
+    return {
+        "mt1_failed_share": (
+            sd([f - share * y for f, y in zip(failed, yields, strict=True)])
+            * math.sqrt(n_f)
+            / total
+            if total
+            else math.nan
+        ),
+        "mt1_per_episode": sd(yields) / math.sqrt(n_f) if n_f else math.nan,
+        "mt3_rate": math.sqrt(rate * (1.0 - rate) / n) if n else math.nan,
+        "mt4": sd(ebrake) / math.sqrt(n_f) if n_f else math.nan,
+    }
 
 
 def loss(res: Mapping[tuple[str, str, str], float]) -> float:

@@ -8,12 +8,18 @@ or ``--resume``); then scores every grid point with the loss of
 ``OUT/calibration.json`` (every point: its values, loss and the residual of
 every cell) and ``OUT/calibration.md`` (the points by loss, the best point's
 cells beside the paper's). ``--score-only`` scores an existing run.
+``--check RUN`` scores one run_sumo.py run of the three scenarios instead (a
+folder with sc1/, sc2/, sc3/, e.g. ``docs/results/feasible``): its loss and
+every baseline cell beside the paper's, with the residual and the cell's
+standard error over the run's episodes, both in tolerances (nothing is run
+or written).
 
 Exit status: 0; 1 if some episode failed (see the points' errors.csv); 2 bad input.
 """
 
 from __future__ import annotations
 
+import csv
 import json
 import sys
 from collections.abc import Sequence
@@ -24,6 +30,7 @@ from pedrisk_sumo.batch.calibration import (
     PAPER_COUNTS,
     TOLERANCE,
     Grid,
+    cell_errors,
     cells,
     load_grid,
     loss,
@@ -31,7 +38,14 @@ from pedrisk_sumo.batch.calibration import (
     residuals,
     sweep_toml,
 )
-from pedrisk_sumo.cli.common import BAD_INPUT, EXIT_USAGE, Parser, int_at_least, usage_error
+from pedrisk_sumo.cli.common import (
+    BAD_INPUT,
+    EXIT_USAGE,
+    Parser,
+    UsageError,
+    int_at_least,
+    usage_error,
+)
 from pedrisk_sumo.config import ConfigError
 from pedrisk_sumo.scenario.spec import load_scenario, scenario_names
 
@@ -102,6 +116,46 @@ def markdown(doc: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
+def check(run: Path) -> str:
+    """The loss of one run of the three scenarios and its baseline cells
+    (simulated / paper (residual, standard error), both in tolerances)."""
+    summaries, errors = {}, {}
+    for sc in scenario_names():
+        folder = run / sc
+        summary, episodes = folder / "summary.json", folder / "episodes.csv"
+        if not summary.is_file() or not episodes.is_file():
+            raise ConfigError(f"{folder}: no summary.json and episodes.csv (a run_sumo.py run)")
+        summaries[sc] = json.loads(summary.read_text())["controllers"]
+        missing = [c for c in BASELINES if c not in summaries[sc]]
+        if missing:
+            raise ConfigError(f"{folder}: no {', '.join(missing)} (the baselines are scored)")
+        with open(episodes, newline="") as handle:
+            rows = list(csv.DictReader(handle))
+        errors[sc] = {c: cell_errors([r for r in rows if r["controller"] == c]) for c in BASELINES}
+    res = residuals(summaries)
+    names = {"mt1_failed_share": "mt1 failed share", "mt1_per_episode":
+             "mt1 yields per finished episode", "mt3_rate": "mt3 finish rate", "mt4": "mt4 [s]"}  # fmt: skip
+    lines = [
+        f"loss {loss(res):.1f} over {len(res)} cells ({run}); "
+        "cells: simulated / paper (residual, standard error; in tolerances)",
+        "",
+        "| scenario, baseline | " + " | ".join(names[k] for k in TOLERANCE) + " |",
+        "|---" * (len(TOLERANCE) + 1) + "|",
+    ]
+    for sc, per_controller in summaries.items():
+        for c in BASELINES:
+            s = per_controller[c]
+            sim = cells(s["mt1"], s["mt3"], s["mt4"]["mean"], s["episodes"])
+            paper = paper_cells(sc, c)
+            row = [
+                f"{sim[k]:.3f} / {paper[k]:.3f} ({res[(sc, c, k)]:+.1f}, "
+                f"{errors[sc][c][k] / tol:.2f})"
+                for k, tol in TOLERANCE.items()
+            ]
+            lines.append(f"| {sc} {c.upper()} | " + " | ".join(row) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     passthrough: list[str] = []
@@ -109,15 +163,23 @@ def main(argv: Sequence[str] | None = None) -> int:
         cut = argv.index("--")
         argv, passthrough = argv[:cut], argv[cut + 1 :]
     p = Parser(prog=PROG, description=__doc__.splitlines()[0])
-    p.add_argument("--grid", type=Path, required=True, help="the unknowns' values (TOML)")
+    p.add_argument("--grid", type=Path, help="the unknowns' values (TOML)")
     p.add_argument(
         "--episodes", type=int_at_least(1), default=100, help="episodes per point and baseline"
     )
-    p.add_argument("--out", type=Path, required=True)
+    p.add_argument("--out", type=Path)
     p.add_argument("--workers", type=int_at_least(1), default=2)
     p.add_argument("--score-only", action="store_true", help="score an existing run")
+    p.add_argument("--check", type=Path, metavar="RUN", help="score one run of sc1-sc3 (no grid)")
     try:
         args = p.parse_args(argv)
+        if args.check is not None:
+            if args.grid or args.out or args.score_only or passthrough:
+                raise UsageError("--check takes no --grid, --out, --score-only or run_sumo flags")
+            print(check(args.check), end="")
+            return 0
+        if args.grid is None or args.out is None:
+            raise UsageError("--grid and --out are required (or --check RUN)")
         grid = load_grid(args.grid)
     except (*BAD_INPUT, ValueError) as exc:
         return usage_error(PROG, exc)

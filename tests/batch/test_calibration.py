@@ -1,7 +1,10 @@
 """The calibration loss against Table II, and calibrate.py's scoring of a sweep."""
 
+import csv
 import json
 import math
+import random
+import statistics
 import subprocess
 import sys
 from pathlib import Path
@@ -12,6 +15,7 @@ from pedrisk_sumo.batch.calibration import (
     BASELINES,
     TOLERANCE,
     Grid,
+    cell_errors,
     loss,
     paper_cells,
     residuals,
@@ -112,3 +116,68 @@ def test_bad_input_is_one_line(tmp_path):
     ):
         r = subprocess.run([sys.executable, str(SCRIPT), *args], capture_output=True, text=True)
         assert r.returncode == 2 and r.stderr.count("\n") == 1 and needle in r.stderr, r.stderr
+
+
+def _row(ok, failed, ebrake, finished=1, controller="b1"):
+    return {"controller": controller, "finished": str(finished), "yields_ok": str(ok),
+            "yields_failed": str(failed), "ebrake_time_s": str(ebrake)}  # fmt: skip
+
+
+def test_cell_errors_by_hand():
+    rows = [_row(1, 1, 0.1), _row(3, 0, 0.3), _row(2, 2, 0.2), _row(0, 0, 0.0), _row(5, 5, 9.0, 0)]
+    e = cell_errors(rows)
+    # failed share 3/9 over the finished four: the spread of failed - share * yields
+    assert e["mt1_failed_share"] == pytest.approx(math.sqrt(14 / 27) * 2 / 9)
+    assert e["mt1_per_episode"] == pytest.approx(statistics.stdev([2, 3, 4, 0]) / 2)
+    assert e["mt3_rate"] == pytest.approx(math.sqrt(0.8 * 0.2 / 5))
+    assert e["mt4"] == pytest.approx(statistics.stdev([0.1, 0.3, 0.2, 0.0]) / 2)
+    assert all(
+        math.isnan(v) for k, v in cell_errors([_row(0, 0, 0.0, 0)]).items() if k != "mt3_rate"
+    )
+
+
+def test_cell_errors_match_the_spread_of_repeated_runs():
+    rng = random.Random(7)
+
+    def episodes(n):
+        rows = []
+        for _ in range(n):
+            y = sum(rng.random() < 0.4 for _ in range(20))  # about 8 yields
+            f = sum(rng.random() < 0.15 for _ in range(y))
+            rows.append(_row(y - f, f, rng.expovariate(2.0), int(rng.random() < 0.9)))
+        return rows
+
+    runs = [episodes(200) for _ in range(300)]
+    for key, value in (
+        ("mt1_failed_share", lambda rows: _share(rows)),
+        ("mt3_rate", lambda rows: sum(int(r["finished"]) for r in rows) / len(rows)),
+    ):
+        spread = statistics.stdev(value(r) for r in runs)
+        predicted = statistics.fmean(cell_errors(r)[key] for r in runs)
+        assert 0.85 < predicted / spread < 1.15, (key, predicted, spread)
+
+
+def _share(rows):
+    done = [r for r in rows if int(r["finished"])]
+    failed = sum(int(r["yields_failed"]) for r in done)
+    return failed / sum(int(r["yields_ok"]) + int(r["yields_failed"]) for r in done)
+
+
+def test_check_scores_one_run_with_its_errors(tmp_path, capsys):
+    run = tmp_path / "run"
+    for sc, per_controller in paper_world().items():
+        (run / sc).mkdir(parents=True)
+        (run / sc / "summary.json").write_text(json.dumps({"controllers": per_controller}))
+        with open(run / sc / "episodes.csv", "w", newline="") as handle:
+            w = csv.DictWriter(handle, fieldnames=list(_row(0, 0, 0.0)))
+            w.writeheader()
+            for c in BASELINES:
+                w.writerows([_row(3, 1, 0.2, controller=c), _row(5, 0, 0.4, controller=c)])
+    assert main(["--check", str(run)]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("loss 0.0 over 36 cells")
+    assert "| sc2 B1 | 0.195 / 0.195 (+0.0, " in out
+    assert main(["--check", str(tmp_path / "none")]) == 2
+    assert "no summary.json and episodes.csv" in capsys.readouterr().err
+    assert main(["--check", str(run), "--out", str(tmp_path)]) == 2
+    assert "--check takes no --grid" in capsys.readouterr().err
