@@ -30,6 +30,7 @@ from pathlib import Path
 
 from pedrisk_sumo.batch.paper import EPISODES, TABLE_II
 from pedrisk_sumo.config import ConfigError, build, read_toml
+from pedrisk_sumo.metrics import EpisodeMetrics
 from pedrisk_sumo.scenario.spec import ScenarioSpec
 
 BASELINES = ("b1", "b2", "b3")
@@ -73,9 +74,9 @@ def residuals(summaries: Mapping[str, Mapping[str, Mapping]]) -> dict[tuple[str,
     return out
 
 
-def cell_errors(rows: Sequence[Mapping[str, str]]) -> dict[str, float]:
+def cell_errors(eps: Sequence[EpisodeMetrics]) -> dict[str, float]:
     """The standard errors of the four cells of one controller, from its
-    episodes.csv rows (:func:`cells` computes the cells themselves).
+    episodes (:func:`cells` computes the cells themselves).
 
     The episodes are the sampling units: the failed share (unsuccessful over
     all yields of the finished episodes) and the yields per finished episode
@@ -83,11 +84,11 @@ def cell_errors(rows: Sequence[Mapping[str, str]]) -> dict[str, float]:
     ``failed - share * yields`` over the episodes), the finish rate a binomial
     proportion, mt4 a mean over the finished episodes. NaN where a cell has
     no data (no finished episode, no yield)."""
-    finished = [r for r in rows if int(r["finished"])]
-    n, n_f = len(rows), len(finished)
-    yields = [int(r["yields_ok"]) + int(r["yields_failed"]) for r in finished]
-    failed = [int(r["yields_failed"]) for r in finished]
-    ebrake = [float(r["ebrake_time_s"]) for r in finished]
+    finished = [e for e in eps if e.finished]
+    n, n_f = len(eps), len(finished)
+    yields = [e.yields_ok + e.yields_failed for e in finished]
+    failed = [e.yields_failed for e in finished]
+    ebrake = [e.ebrake_time_s for e in finished]
 
     def sd(values: Sequence[float]) -> float:
         return statistics.stdev(values) if len(values) > 1 else math.nan

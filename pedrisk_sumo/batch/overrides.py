@@ -68,6 +68,14 @@ class RunConfig:
     def as_dict(self) -> dict:
         return {"scenario": to_dict(self.scenario), "controller": to_dict(self.controller)}
 
+    @classmethod
+    def from_dict(cls, tree: Mapping[str, Any]) -> RunConfig:
+        """The inverse of :meth:`as_dict` (e.g. run.json's ``config``), built strictly."""
+        return cls(
+            scenario=build(ScenarioSpec, tree["scenario"], "scenario."),
+            controller=build(ControllerConfig, tree["controller"], "controller."),
+        )
+
 
 def apply_overrides(base: RunConfig, assignments: Sequence[tuple[str, Any]]) -> RunConfig:
     """``base`` with the assignments applied, rebuilt strictly."""
@@ -76,10 +84,7 @@ def apply_overrides(base: RunConfig, assignments: Sequence[tuple[str, Any]]) -> 
     tree = copy.deepcopy(base.as_dict())
     for key, value in assignments:
         _set(tree, key, value)
-    return RunConfig(
-        scenario=build(ScenarioSpec, tree["scenario"], "scenario."),
-        controller=build(ControllerConfig, tree["controller"], "controller."),
-    )
+    return RunConfig.from_dict(tree)
 
 
 @dataclass(frozen=True)

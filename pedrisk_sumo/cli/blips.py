@@ -25,13 +25,11 @@ from collections import Counter
 from collections.abc import Sequence
 from pathlib import Path
 
+from pedrisk_sumo.batch.overrides import RunConfig
 from pedrisk_sumo.cli.common import BAD_INPUT, Parser, UsageError, usage_error
-from pedrisk_sumo.config import build
 from pedrisk_sumo.controllers import make_controller
-from pedrisk_sumo.controllers.config import ControllerConfig
 from pedrisk_sumo.episode import run
 from pedrisk_sumo.metrics import blip_ends
-from pedrisk_sumo.scenario.spec import ScenarioSpec
 
 PROG = "blips.py"
 
@@ -60,8 +58,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         args = p.parse_args(argv)
         manifest, rows = load_run(args.folder)
-        spec = build(ScenarioSpec, manifest["config"]["scenario"], "scenario.")
-        config = build(ControllerConfig, manifest["config"]["controller"], "controller.")
+        config = RunConfig.from_dict(manifest["config"])
         if args.controllers:
             wanted = {c.strip() for c in args.controllers.split(",") if c.strip()}
             rows = [r for r in rows if r["controller"] in wanted]
@@ -76,7 +73,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         )
         for row in rows:
             name = row["controller"]
-            result = run(spec, make_controller(name, config), int(row["seed"]), world)
+            controller = make_controller(name, config.controller)
+            result = run(config.scenario, controller, int(row["seed"]), world)
             ends = blip_ends(result)
             if len(ends) != int(row["emergency_blips"]):
                 disagree += 1

@@ -38,6 +38,7 @@ from pedrisk_sumo.batch.calibration import (
     residuals,
     sweep_toml,
 )
+from pedrisk_sumo.batch.report import metrics_from_row
 from pedrisk_sumo.cli.common import (
     BAD_INPUT,
     EXIT_USAGE,
@@ -130,8 +131,8 @@ def check(run: Path) -> str:
         if missing:
             raise ConfigError(f"{folder}: no {', '.join(missing)} (the baselines are scored)")
         with open(episodes, newline="") as handle:
-            rows = list(csv.DictReader(handle))
-        errors[sc] = {c: cell_errors([r for r in rows if r["controller"] == c]) for c in BASELINES}
+            eps = [metrics_from_row(r) for r in csv.DictReader(handle)]
+        errors[sc] = {c: cell_errors([e for e in eps if e.controller == c]) for c in BASELINES}
     res = residuals(summaries)
     names = {"mt1_failed_share": "mt1 failed share", "mt1_per_episode":
              "mt1 yields per finished episode", "mt3_rate": "mt3 finish rate", "mt4": "mt4 [s]"}  # fmt: skip

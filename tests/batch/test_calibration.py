@@ -1,6 +1,7 @@
 """The calibration loss against Table II, and calibrate.py's scoring of a sweep."""
 
 import csv
+import dataclasses
 import json
 import math
 import random
@@ -21,8 +22,10 @@ from pedrisk_sumo.batch.calibration import (
     residuals,
     sweep_toml,
 )
+from pedrisk_sumo.batch.jobs import COLUMNS, row_of
 from pedrisk_sumo.batch.paper import TABLE_II
 from pedrisk_sumo.cli.calibrate import main
+from pedrisk_sumo.metrics import EpisodeMetrics
 from pedrisk_sumo.scenario.spec import load_scenario
 
 SCRIPT = Path(__file__).resolve().parents[2] / "scripts" / "calibrate.py"
@@ -118,13 +121,27 @@ def test_bad_input_is_one_line(tmp_path):
         assert r.returncode == 2 and r.stderr.count("\n") == 1 and needle in r.stderr, r.stderr
 
 
-def _row(ok, failed, ebrake, finished=1, controller="b1"):
-    return {"controller": controller, "finished": str(finished), "yields_ok": str(ok),
-            "yields_failed": str(failed), "ebrake_time_s": str(ebrake)}  # fmt: skip
+_EPISODE = EpisodeMetrics(**{f.name: 0 for f in dataclasses.fields(EpisodeMetrics)})
+
+
+def _ep(ok, failed, ebrake, finished=1, controller="b1"):
+    """An episode's metrics: only what the calibration cells read is set."""
+    outcome = "finished" if finished else "collision"
+    return dataclasses.replace(
+        _EPISODE,
+        scenario="sc2",
+        controller=controller,
+        outcome=outcome,
+        finished=bool(finished),
+        collided_with=None,
+        yields_ok=ok,
+        yields_failed=failed,
+        ebrake_time_s=ebrake,
+    )
 
 
 def test_cell_errors_by_hand():
-    rows = [_row(1, 1, 0.1), _row(3, 0, 0.3), _row(2, 2, 0.2), _row(0, 0, 0.0), _row(5, 5, 9.0, 0)]
+    rows = [_ep(1, 1, 0.1), _ep(3, 0, 0.3), _ep(2, 2, 0.2), _ep(0, 0, 0.0), _ep(5, 5, 9.0, 0)]
     e = cell_errors(rows)
     # failed share 3/9 over the finished four: the spread of failed - share * yields
     assert e["mt1_failed_share"] == pytest.approx(math.sqrt(14 / 27) * 2 / 9)
@@ -132,7 +149,7 @@ def test_cell_errors_by_hand():
     assert e["mt3_rate"] == pytest.approx(math.sqrt(0.8 * 0.2 / 5))
     assert e["mt4"] == pytest.approx(statistics.stdev([0.1, 0.3, 0.2, 0.0]) / 2)
     assert all(
-        math.isnan(v) for k, v in cell_errors([_row(0, 0, 0.0, 0)]).items() if k != "mt3_rate"
+        math.isnan(v) for k, v in cell_errors([_ep(0, 0, 0.0, 0)]).items() if k != "mt3_rate"
     )
 
 
@@ -144,13 +161,13 @@ def test_cell_errors_match_the_spread_of_repeated_runs():
         for _ in range(n):
             y = sum(rng.random() < 0.4 for _ in range(20))  # about 8 yields
             f = sum(rng.random() < 0.15 for _ in range(y))
-            rows.append(_row(y - f, f, rng.expovariate(2.0), int(rng.random() < 0.9)))
+            rows.append(_ep(y - f, f, rng.expovariate(2.0), int(rng.random() < 0.9)))
         return rows
 
     runs = [episodes(200) for _ in range(300)]
     for key, value in (
         ("mt1_failed_share", lambda rows: _share(rows)),
-        ("mt3_rate", lambda rows: sum(int(r["finished"]) for r in rows) / len(rows)),
+        ("mt3_rate", lambda rows: sum(r.finished for r in rows) / len(rows)),
     ):
         spread = statistics.stdev(value(r) for r in runs)
         predicted = statistics.fmean(cell_errors(r)[key] for r in runs)
@@ -158,9 +175,8 @@ def test_cell_errors_match_the_spread_of_repeated_runs():
 
 
 def _share(rows):
-    done = [r for r in rows if int(r["finished"])]
-    failed = sum(int(r["yields_failed"]) for r in done)
-    return failed / sum(int(r["yields_ok"]) + int(r["yields_failed"]) for r in done)
+    done = [r for r in rows if r.finished]
+    return sum(r.yields_failed for r in done) / sum(r.yields_ok + r.yields_failed for r in done)
 
 
 def test_check_scores_one_run_with_its_errors(tmp_path, capsys):
@@ -169,10 +185,11 @@ def test_check_scores_one_run_with_its_errors(tmp_path, capsys):
         (run / sc).mkdir(parents=True)
         (run / sc / "summary.json").write_text(json.dumps({"controllers": per_controller}))
         with open(run / sc / "episodes.csv", "w", newline="") as handle:
-            w = csv.DictWriter(handle, fieldnames=list(_row(0, 0, 0.0)))
+            w = csv.DictWriter(handle, fieldnames=COLUMNS)
             w.writeheader()
             for c in BASELINES:
-                w.writerows([_row(3, 1, 0.2, controller=c), _row(5, 0, 0.4, controller=c)])
+                eps = [_ep(3, 1, 0.2, controller=c), _ep(5, 0, 0.4, controller=c)]
+                w.writerows(row_of(e, k) for k, e in enumerate(eps))
     assert main(["--check", str(run)]) == 0
     out = capsys.readouterr().out
     assert out.startswith("loss 0.0 over 36 cells")
