@@ -33,6 +33,39 @@ from pedrisk_sumo.batch.overrides import parse_assignment
 from pedrisk_sumo.batch.paired import mcnemar, paired_mean, wilson_interval
 from pedrisk_sumo.batch.report import metrics_from_row
 from pedrisk_sumo.config import ConfigError, build, read_toml
+from pedrisk_sumo.scenario.spec import load_scenario
+
+#: What a family's key means, for the figures and the table: the parameter's
+#: name and how a value reads (the speed fractions of the limit as km/h).
+_PARAMETERS = {
+    "constant_fraction": ("reference speed", "speed"),
+    "alpha1": ("steady speed", "speed"),
+    "alpha2": ("cautious speed", "speed"),
+    "threshold_scale": ("risk thresholds' scale", "times"),
+    "speed_mps": ("phantom's speed", "m/s"),
+    "constant_probability": ("emergence probability", "p"),
+}
+
+
+def parameter_name(key: str) -> str:
+    """The swept parameter's name, for a legend (the key's last part if unknown)."""
+    leaf = key.rsplit(".", 1)[-1]
+    return _PARAMETERS.get(leaf, (leaf, ""))[0]
+
+
+def value_label(key: str, value: float, limit_kmh: float) -> str:
+    """A family's value as a reader reads it: a fraction of the speed limit in
+    km/h, a speed in m/s, a scale as a factor, a probability as p."""
+    kind = _PARAMETERS.get(key.rsplit(".", 1)[-1], ("", ""))[1]
+    if kind == "speed":
+        return f"{value * limit_kmh:.0f} km/h"
+    if kind == "m/s":
+        return f"{value:g} m/s"
+    if kind == "times":
+        return f"x{value:g}"
+    if kind == "p":
+        return f"p {value:g}"
+    return f"{value:g}"
 
 
 @dataclass(frozen=True)
@@ -145,6 +178,7 @@ def collect(
                  "scenarios": {}}  # fmt: skip
     ref_name, ref_value = families.reference
     for scenario in scenarios:
+        limit_kmh = 3.6 * load_scenario(scenario).street.speed_limit_mps
         points, rows = [], {}
         for fam in families.family:
             for k, value in enumerate(fam.values):
@@ -156,6 +190,7 @@ def collect(
                 eps = _rows(folder, n)
                 rows[(fam.name, value)] = eps
                 points.append(_point(fam, value, s, eps))
+                points[-1]["label"] = value_label(fam.key, value, limit_kmh)
         ref = rows[(ref_name, float(ref_value))]
         for p in points:
             eps = rows[(p["family"], p["value"])]
@@ -173,6 +208,7 @@ def collect(
             }
         mark_pareto(points)
         doc["scenarios"][scenario] = {
+            "speed_limit_kmh": limit_kmh,
             "points": points,
             "at_reference": at_reference(points, families),
         }
@@ -276,7 +312,7 @@ def markdown(doc: dict) -> str:
                 p["paired"][k] for k in ("collision", "injury_per_1000", "progress_speed_kmh")
             )
             lines.append(
-                f"| {p['family']} | {p['value']:g} | {p['progress_speed_kmh']:.1f} "
+                f"| {p['family']} | {_value_cell(p)} | {p['progress_speed_kmh']:.1f} "
                 f"[{p['progress_speed_kmh_ci95'][0]:.1f}, {p['progress_speed_kmh_ci95'][1]:.1f}] | "
                 f"{p['collisions_per_1000']:.0f} [{p['collisions_per_1000_ci95'][0]:.0f}, "
                 f"{p['collisions_per_1000_ci95'][1]:.0f}] | {p['injury_per_1000']:.2f} "
@@ -298,6 +334,12 @@ def markdown(doc: dict) -> str:
     return "\n".join(lines)
 
 
+def _value_cell(p: dict) -> str:
+    label = p.get("label")
+    value = f"{p['value']:g}"
+    return value if label is None or label.endswith(value) else f"{value} ({label})"
+
+
 def _num(v, digits: int = 2) -> str:
     return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}f}"
 
@@ -310,61 +352,116 @@ def _diff(d: dict, factor: float = 1.0) -> str:
     return f"{d['difference'] * factor:+.2f} [{lo * factor:+.2f}, {hi * factor:+.2f}]{star}"
 
 
+#: Label offsets [points] by family, so that families meeting at one place
+#: keep their labels apart.
+_OFFSETS = ((5, 4), (5, -11), (-30, 5), (-30, -11), (5, 12), (-30, 12), (5, -19), (-30, -19))
+
+#: Half-width of the bottom row's window around the reference's progress
+#: speed [km/h]; chosen here: the families cross there within about 1 km/h.
+_ZOOM_KMH = 1.5
+
+
+#: Points of one family closer than this in progress speed [km/h] and within
+#: 2 % in risk share a label; chosen here: under the figure's resolution
+#: (the threshold scales 0.25-1 give the same decisions, 0.02 km/h apart).
+_SAME_KMH = 0.1
+
+
+def _collapsed(mine: list[dict], key: str) -> list[tuple[dict, str]]:
+    """A family's points with one label per place: values that give the same
+    point (within _SAME_KMH and 2 % risk) share a label, joined by '/'."""
+    out: list[tuple[dict, str]] = []
+    for p in mine:
+        same = next((i for i, (q, _) in enumerate(out)
+                     if abs(q["progress_speed_kmh"] - p["progress_speed_kmh"]) < _SAME_KMH
+                     and math.isclose(q[key], p[key], rel_tol=0.02)), None)  # fmt: skip
+        label = p.get("label") or f"{p['value']:g}"
+        if same is None:
+            out.append((p, label))
+        else:
+            out[same] = (out[same][0], f"{out[same][1]}/{label}")
+    return out
+
+
+def _panel(ax, points: list[dict], families: list[str], key: str, window=None) -> None:
+    for k, name in enumerate(families):
+        mine = sorted(
+            (p for p in points if p["family"] == name), key=lambda p: p["progress_speed_kmh"]
+        )
+        x = np.array([p["progress_speed_kmh"] for p in mine])
+        y = np.array([p[key] for p in mine])
+        xlo = x - [p["progress_speed_kmh_ci95"][0] for p in mine]
+        xhi = [p["progress_speed_kmh_ci95"][1] for p in mine] - x
+        ci = [p[f"{key}_ci95"] for p in mine]
+        ylo = np.maximum(
+            y - [c[0] if c[0] is not None else v for c, v in zip(ci, y, strict=True)], 0
+        )
+        yhi = np.maximum(
+            [c[1] if c[1] is not None else v for c, v in zip(ci, y, strict=True)] - y, 0
+        )
+        ax.errorbar(x, y, xerr=[xlo, xhi], yerr=[ylo, yhi], marker="o", ms=4, capsize=2,
+                    lw=1.2, color=f"C{k}", label=name, alpha=0.9)  # fmt: skip
+        for p, label in _collapsed(mine, key):
+            xi, yi = p["progress_speed_kmh"], p[key]
+            if window is None or window[0] <= xi <= window[1]:
+                ax.annotate(label, (xi, yi), textcoords="offset points",
+                            xytext=_OFFSETS[k % len(_OFFSETS)], fontsize=7, color=f"C{k}")  # fmt: skip
+            if p["pareto"] and key == "injury_per_1000":
+                ax.scatter([xi], [yi], s=110, facecolors="none", edgecolors="black", lw=1.2,
+                           zorder=5)  # fmt: skip
+    if window is not None:
+        inside = [p for p in points if window[0] <= p["progress_speed_kmh"] <= window[1]]
+        top = max((p[f"{key}_ci95"][1] or p[key] for p in inside), default=1.0)
+        ax.set_xlim(*window)
+        ax.set_ylim(0, 1.1 * top if top > 0 else 1.0)
+    else:
+        ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+
+
 def figure(doc: dict, scenario: str, path: Path, world: str = "") -> Path:
     """Injury risk and collision rate per 1000 passes against the progress
     speed, each family a line through its points (95 % intervals on both
-    axes), the Pareto set ringed, each point labelled with its value."""
+    axes), the Pareto set ringed, each point labelled with its value in the
+    parameter's own unit; the bottom row zooms on the reference's speed."""
     from matplotlib.figure import Figure
 
-    points = doc["scenarios"][scenario]["points"]
-    fig = Figure(figsize=(12.5, 5.2))
-    axes = fig.subplots(1, 2)
-    families = list(dict.fromkeys(p["family"] for p in points))
-    for (ax, key, label) in (
-        (axes[0], "injury_per_1000", "injury-weighted risk per 1000 passes\n(Rosén & Sander 2009 fatality risk at the impact speed)"),
-        (axes[1], "collisions_per_1000", "collisions per 1000 passes"),
-    ):  # fmt: skip
-        for k, name in enumerate(families):
-            mine = sorted(
-                (p for p in points if p["family"] == name), key=lambda p: p["progress_speed_kmh"]
-            )
-            x = np.array([p["progress_speed_kmh"] for p in mine])
-            y = np.array([p[key] for p in mine])
-            xlo = x - [p["progress_speed_kmh_ci95"][0] for p in mine]
-            xhi = [p["progress_speed_kmh_ci95"][1] for p in mine] - x
-            ci = [p[f"{key}_ci95"] for p in mine]
-            ylo = np.maximum(
-                y - [c[0] if c[0] is not None else v for c, v in zip(ci, y, strict=True)], 0
-            )
-            yhi = np.maximum(
-                [c[1] if c[1] is not None else v for c, v in zip(ci, y, strict=True)] - y, 0
-            )
-            ax.errorbar(x, y, xerr=[xlo, xhi], yerr=[ylo, yhi], marker="o", ms=4, capsize=2,
-                        lw=1.2, color=f"C{k}", label=name)  # fmt: skip
-            for p, xi, yi in zip(mine, x, y, strict=True):
-                ax.annotate(f"{p['value']:g}", (xi, yi), textcoords="offset points", xytext=(4, 4),
-                            fontsize=7, color=f"C{k}")  # fmt: skip
-                if p["pareto"] and key == "injury_per_1000":
-                    ax.scatter(
-                        [xi], [yi], s=110, facecolors="none", edgecolors="black", lw=1.2, zorder=5
-                    )
-        ax.set_xlabel(
+    block = doc["scenarios"][scenario]
+    points = block["points"]
+    keys = {p["family"]: p["key"] for p in points}
+    families = list(keys)
+    ref = doc["reference"]
+    speed = block["at_reference"]["progress_speed_kmh"]
+    window = (speed - _ZOOM_KMH, speed + _ZOOM_KMH)
+    fig = Figure(figsize=(13, 9.5))
+    axes = fig.subplots(2, 2)
+    ylabels = {
+        "injury_per_1000": "injury-weighted risk per 1000 passes\n(Rosén & Sander 2009 fatality risk at the impact speed)",
+        "collisions_per_1000": "collisions per 1000 passes",
+    }  # fmt: skip
+    for col, key in enumerate(ylabels):
+        for row, win in enumerate((None, window)):
+            ax = axes[row][col]
+            _panel(ax, points, families, key, win)
+            ax.set_ylabel(ylabels[key])
+            if win is not None:
+                ax.axvline(speed, color="0.5", lw=0.8, ls=":")
+                ax.set_title(f"near the reference's {speed:.1f} km/h (dotted)", fontsize=8)
+        axes[1][col].set_xlabel(
             "progress speed over every episode [km/h]\n(distance driven / time; collided and timed-out episodes included)"
         )
-        ax.set_ylabel(label)
-        ax.set_ylim(bottom=0)
-        ax.grid(alpha=0.3)
-    axes[0].scatter([], [], s=110, facecolors="none", edgecolors="black", label="Pareto set")
-    axes[0].legend(fontsize=7, frameon=False, loc="upper left")
-    ref = doc["reference"]
+    handles, _ = axes[0][0].get_legend_handles_labels()
+    handles.append(axes[0][0].scatter([], [], s=110, facecolors="none", edgecolors="black"))
+    legend = [f"{name} (by {parameter_name(keys[name])})" for name in families] + ["Pareto set"]
+    axes[0][0].legend(handles, legend, fontsize=7, frameon=False, loc="upper left")
     fig.suptitle(
         f"Safety against efficiency, {scenario}{' (' + world + ')' if world else ''}: "
         f"{doc['episodes']} episodes a point on common seeds (base {doc['seed']}); "
-        f"values: each family's parameter; reference {ref[0]} at {ref[1]:g}",
+        f"labels: each family's parameter; reference {ref[0]} at {ref[1]:g}",
         fontsize=9,
     )
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    fig.savefig(path, dpi=110)
     return path
 
 

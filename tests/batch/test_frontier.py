@@ -10,11 +10,14 @@ from pedrisk_sumo.batch.experiment import ExecutorSpec
 from pedrisk_sumo.batch.frontier import (
     Families,
     Family,
+    _collapsed,
     at_reference,
     collect,
     mark_pareto,
+    parameter_name,
     report,
     run_frontier,
+    value_label,
 )
 
 
@@ -65,10 +68,33 @@ def test_a_small_frontier_end_to_end(tmp_path):
     figures = report(doc, out, "test")
     assert [f.name for f in figures] == ["frontier_sc1.png"] and figures[0].stat().st_size > 10_000
     assert json.loads((out / "frontier.json").read_text())["episodes"] == 3
-    assert "| constant speed | 0.5 |" in (out / "frontier.md").read_text()
+    assert "| constant speed | 0.5 (15 km/h) |" in (out / "frontier.md").read_text()
     # a second run completes the first: nothing left to run, the same points
     assert run_frontier(fams, ["sc1"], out, ExecutorSpec(1)) == 0
     assert (
         collect(fams, ["sc1"], out)["scenarios"]["sc1"]["points"][0]["progress_speed_kmh"]
         == (slow["progress_speed_kmh"])
     )
+
+
+@pytest.mark.parametrize(
+    ("key", "value", "label", "name"),
+    [
+        ("controller.baselines.constant_fraction", 0.5, "15 km/h", "reference speed"),
+        ("controller.fsm.alpha2", 0.2, "6 km/h", "cautious speed"),
+        ("controller.phantom.speed_mps", 1.5, "1.5 m/s", "phantom's speed"),
+        ("controller.fsm.threshold_scale", 0.25, "x0.25", "risk thresholds' scale"),
+        ("controller.estimator.constant_probability", 0.7, "p 0.7", "emergence probability"),
+        ("controller.yielding.other", 3.0, "3", "other"),
+    ],
+)
+def test_a_familys_values_read_in_their_own_units(key, value, label, name):
+    assert value_label(key, value, limit_kmh=30.0) == label
+    assert parameter_name(key) == name
+
+
+def test_values_that_give_the_same_point_share_one_label():
+    mine = [dict(point("p", v, 8.80 + 0.01 * k, 0.08), label=f"x{v:g}")
+            for k, v in enumerate((0.25, 0.5, 1.0))] + [dict(point("p", 2.0, 9.5, 0.10), label="x2")]  # fmt: skip
+    labels = [label for _, label in _collapsed(mine, "injury_per_1000")]
+    assert labels == ["x0.25/x0.5/x1", "x2"]
