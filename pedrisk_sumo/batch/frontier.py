@@ -406,9 +406,11 @@ def _panel(ax, points: list[dict], families: list[str], key: str, window=None) -
             if window is None or window[0] <= xi <= window[1]:
                 ax.annotate(label, (xi, yi), textcoords="offset points",
                             xytext=_OFFSETS[k % len(_OFFSETS)], fontsize=7, color=f"C{k}")  # fmt: skip
-            if p["pareto"] and key == "injury_per_1000":
-                ax.scatter([xi], [yi], s=110, facecolors="none", edgecolors="black", lw=1.2,
-                           zorder=5)  # fmt: skip
+        if key == "injury_per_1000":
+            ring = [(p["progress_speed_kmh"], p[key]) for p in mine if p["pareto"]]
+            if ring:
+                ax.scatter(*zip(*ring, strict=True), s=110, facecolors="none", edgecolors="black",
+                           lw=1.2, zorder=5)  # fmt: skip
     if window is not None:
         inside = [p for p in points if window[0] <= p["progress_speed_kmh"] <= window[1]]
         top = max((p[f"{key}_ci95"][1] or p[key] for p in inside), default=1.0)
