@@ -42,7 +42,7 @@ from pathlib import Path
 
 from pedrisk_sumo.controllers import make_controller
 from pedrisk_sumo.core import snapshot as snapshot_module
-from pedrisk_sumo.episode import Episode
+from pedrisk_sumo.episode import Episode, Observer, drive
 from pedrisk_sumo.scenario.generator import generate
 from pedrisk_sumo.scenario.spec import ScenarioSpec, load_scenario
 from pedrisk_sumo.seeding import episode_seed
@@ -77,18 +77,14 @@ def bare(world: SumoStreetWorld, spec: ScenarioSpec, seeds: Sequence[int]) -> in
     return steps
 
 
-class _Recorder:
-    """A controller that keeps every snapshot it is asked about."""
+class _Snapshots(Observer):
+    """Keeps every snapshot the controller is asked about."""
 
-    def __init__(self, inner) -> None:
-        self.inner, self.snapshots = inner, []
+    def __init__(self) -> None:
+        self.snapshots: list = []
 
-    def reset(self) -> None:
-        self.inner.reset()
-
-    def act(self, snapshot):
+    def decided(self, snapshot, decision) -> None:
         self.snapshots.append(snapshot)
-        return self.inner.act(snapshot)
 
 
 def record(world: SumoStreetWorld, spec: ScenarioSpec, name: str, seeds: Sequence[int]) -> list:
@@ -96,11 +92,9 @@ def record(world: SumoStreetWorld, spec: ScenarioSpec, name: str, seeds: Sequenc
     about them (the episode ends on a collision, as in the batch runs)."""
     episodes = []
     for seed in seeds:
-        recorder = _Recorder(make_controller(name))
-        episode = Episode.start(world, generate(spec, seed), spec)
-        recorder.reset()
-        _loop(episode, recorder)
-        episodes.append(recorder.snapshots)
+        kept = _Snapshots()
+        drive(world, generate(spec, seed), spec, make_controller(name), name, observers=[kept])
+        episodes.append(kept.snapshots)
     return episodes
 
 
