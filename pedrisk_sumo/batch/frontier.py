@@ -47,16 +47,21 @@ _PARAMETERS = {
 }
 
 
+def _parameter(key: str) -> tuple[str, str]:
+    """The swept parameter's name and kind (the key's last part and no kind if unknown)."""
+    leaf = key.rsplit(".", 1)[-1]
+    return _PARAMETERS.get(leaf, (leaf, ""))
+
+
 def parameter_name(key: str) -> str:
     """The swept parameter's name, for a legend (the key's last part if unknown)."""
-    leaf = key.rsplit(".", 1)[-1]
-    return _PARAMETERS.get(leaf, (leaf, ""))[0]
+    return _parameter(key)[0]
 
 
 def value_label(key: str, value: float, limit_kmh: float) -> str:
     """A family's value as a reader reads it: a fraction of the speed limit in
     km/h, a speed in m/s, a scale as a factor, a probability as p."""
-    kind = _PARAMETERS.get(key.rsplit(".", 1)[-1], ("", ""))[1]
+    kind = _parameter(key)[1]
     if kind == "speed":
         return f"{value * limit_kmh:.0f} km/h"
     if kind == "m/s":
