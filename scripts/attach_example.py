@@ -14,7 +14,8 @@ per FSM state and per traffic bound, the closest pedestrian, contacts with
 pedestrians, SUMO's collisions, red lights passed, the longest stand and why,
 the stands beyond the bound on standing that nothing explains, the SUMO
 persons walking, the travel time beside that of SUMO's own driver on the same
-scenario, and the cost of a step.
+scenario with its contacts with pedestrians (from SUMO's positions), and the
+cost of a step.
 
 Exit status: 0 the ego arrived, 1 it did not within --max-steps, 2 bad input.
 """
@@ -72,6 +73,11 @@ def _counts(counter) -> str:
     return ", ".join(f"{k} {n}" for k, n in counter.most_common()) or "none"
 
 
+def _contacts(counter) -> str:
+    n = sum(counter.values())
+    return f"{n} ({', '.join(sorted(counter))})" if n else "0"
+
+
 def _stand(res: ExampleResult) -> str:
     seconds, reason, who = res.longest_stand
     if seconds <= 0.0:
@@ -106,6 +112,11 @@ def summary(res: ExampleResult, sumo: ExampleResult) -> list[str]:
         )
     else:
         lines.append(f"ego did not arrive (gave up at t = {res.end_time:.1f} s)")
+    lines.append(
+        f"SUMO's own driver's contacts with pedestrians: {_contacts(sumo.contacts_moving)} moving, "
+        f"{_contacts(sumo.contacts_standing)} standing (it does not see a person SUMO does not "
+        "walk, nor does SUMO report the collision)"
+    )
     lines.append(
         f"ms per step: {res.ms_per_step:.2f} attached, {sumo.ms_per_step:.2f} with SUMO's driver "
         f"({res.ms_per_step / sumo.ms_per_step:.1f}x); attaching took "

@@ -67,7 +67,10 @@ def bench_steps(name: str, backend: str, repeat: int) -> dict[str, list[float]]:
     with SumoSession(backend) as session:
         for _ in range(repeat):
             for driver in DRIVERS:
-                res = run_example(example(name), session, None if driver == "sumo" else driver)
+                res = run_example(
+                    example(name), session, None if driver == "sumo" else driver,
+                    sumo_contacts=False,  # SUMO's own step, without the observer's subscription
+                )  # fmt: skip
                 out.setdefault(driver, []).append(res.ms_per_step)
                 out.setdefault(f"{driver}_cpu", []).append(res.cpu_ms_per_step)
                 if driver == "proposed":

@@ -11,7 +11,14 @@ traffic rules giving way to a vehicle with right of way, or a pedestrian
 whose body is in the ego's swept path within that reach (the ego's half
 width plus the swept path's margin on a bend, 0.3 m) or who walks on, or
 onto, a crossing of its path there (SUMO's lane and next edge of the person). :attr:`ExampleResult.unexplained_stands` lists
-the stands with a step past the bound that nothing explains."""
+the stands with a step past the bound that nothing explains.
+
+Contacts are counted for SUMO's own driver too, from SUMO's positions (the
+ego's outline and every person within :data:`CONTACT_REACH_M` of its front):
+SUMO's drivers see only the persons it walks on its crossings and walking
+areas, and its collision check does not report a person a script moves with
+``moveToXY`` off its footpaths (the city examples' jaywalkers), so a contact
+there is the reference driver's, not SUMO's collision."""
 
 from __future__ import annotations
 
@@ -20,6 +27,10 @@ from collections import Counter
 from dataclasses import dataclass, field
 from typing import Any
 
+import traci.constants as tc
+from sumolib.geomhelper import fromNaviDegree
+
+from pedrisk_sumo.core.geometry import Footprint
 from pedrisk_sumo.core.snapshot import Snapshot
 from pedrisk_sumo.core.standing import STANDING_BOUND_S, STANDING_MPS, SWEPT_MARGIN_M
 from pedrisk_sumo.core.traffic import GIVE_WAY, JUNCTION_BLOCKED, RED_STATES, YELLOW_STATES
@@ -37,6 +48,10 @@ CAUSE_REACH_M = 20.0
 #: A leader explains a stand within this gap [m]; chosen here: SUMO's min gap
 #: (2.5 m) and a few metres more.
 LEADER_REACH_M = 8.0
+#: Persons this close to the front of SUMO's own driver's ego are checked for
+#: contact [m]; chosen here: a car's length and more, so that a person at its
+#: rear corner is within reach.
+CONTACT_REACH_M = 10.0
 #: A stand this much longer than the bound with no cause is unexplained [s];
 #: chosen here: the creep takes the ego over the standing speed within a few steps.
 STAND_SLACK_S = 0.5
@@ -96,7 +111,9 @@ class ExampleResult:
 class Observer:
     """Counts contacts, SUMO's collisions and red lights passed, each step."""
 
-    def __init__(self, conn: Any, ego: str, result: ExampleResult) -> None:
+    def __init__(
+        self, conn: Any, ego: str, result: ExampleResult, sumo_contacts: bool = True
+    ) -> None:
         self._conn, self._ego, self._result = conn, ego, result
         self._in_contact: set[str] = set()
         self._lane = ""
@@ -104,6 +121,12 @@ class Observer:
         self._remaining = math.inf
         self._colliding: set[tuple[str, str]] = set()
         self._stand: list | None = None  #: [start, duration, unexplained, (reason, who)]
+        self._sumo_contacts_on = sumo_contacts  #: count SUMO's own driver's contacts
+        self._subscribed = False  #: the persons near SUMO's own driver's ego (no snapshot)
+        self._radii: dict[str, float] = {}
+        #: (time [s], positions by person) of the last step, for the speed of
+        #: a person moved with ``moveToXY`` (SUMO gives it 0 in a waiting stage)
+        self._last_positions: tuple[float, dict] = (math.nan, {})
 
     def step(self, snap: Snapshot | None, handle: Any = None) -> None:
         conn, ego, res = self._conn, self._ego, self._result
@@ -135,6 +158,8 @@ class Observer:
         if snap is not None:
             self._contacts(snap)
             self._stands(snap, handle)
+        elif self._sumo_contacts_on:
+            self._sumo_contacts()
 
     def _stands(self, snap: Snapshot, handle: Any) -> None:
         res = self._result
@@ -188,15 +213,61 @@ class Observer:
         return False
 
     def _contacts(self, snap: Snapshot) -> None:
-        res, footprint = self._result, snap.ego.footprint
+        footprint = snap.ego.footprint
+        self._count_contacts(
+            (p.id, footprint.distance_to(p.x, p.y) - p.radius, math.hypot(p.vx, p.vy))
+            for p in snap.pedestrians
+        )
+
+    def _sumo_contacts(self) -> None:
+        """Contacts of SUMO's own driver, from SUMO's positions (module docstring)."""
+        conn, ego = self._conn, self._ego
+        if not self._subscribed:  # the persons near the ego, on either backend in one call
+            conn.vehicle.subscribeContext(
+                ego, tc.CMD_GET_PERSON_VARIABLE, CONTACT_REACH_M,
+                [tc.VAR_POSITION, tc.VAR_SPEED],
+            )  # fmt: skip
+            self._subscribed = True
+        x, y = conn.vehicle.getPosition(ego)
+        footprint = Footprint.from_front(
+            x, y, fromNaviDegree(conn.vehicle.getAngle(ego)),
+            conn.vehicle.getLength(ego), conn.vehicle.getWidth(ego),
+        )  # fmt: skip
+        near = conn.vehicle.getContextSubscriptionResults(ego) or {}
+        now, last = conn.simulation.getTime(), self._last_positions
+        positions = {pid: v[tc.VAR_POSITION] for pid, v in near.items()}
+        self._count_contacts(
+            (pid, footprint.distance_to(*xy) - self._radius(pid),
+             max(near[pid][tc.VAR_SPEED], _displacement_speed(last, pid, xy, now)))
+            for pid, xy in positions.items()
+        )  # fmt: skip
+        self._last_positions = (now, positions)
+
+    def _radius(self, pid: str) -> float:
+        """Half a person's width [m] (as the reader's), read once."""
+        if pid not in self._radii:
+            self._radii[pid] = 0.5 * self._conn.person.getWidth(pid)
+        return self._radii[pid]
+
+    def _count_contacts(self, gaps) -> None:
+        """Count the contacts among (person, gap to the ego's outline [m], speed [m/s])."""
+        res = self._result
         touching = set()
-        for p in snap.pedestrians:
-            gap = footprint.distance_to(p.x, p.y) - p.radius
+        for pid, gap, speed in gaps:
             if gap < res.closest[1]:
-                res.closest = (p.id, gap)
+                res.closest = (pid, gap)
             if gap < 0.0:
-                touching.add(p.id)
-                if p.id not in self._in_contact:
-                    moving = math.hypot(p.vx, p.vy) > MOVING_MPS
-                    (res.contacts_moving if moving else res.contacts_standing)[p.id] += 1
+                touching.add(pid)
+                if pid not in self._in_contact:
+                    moving = speed > MOVING_MPS
+                    (res.contacts_moving if moving else res.contacts_standing)[pid] += 1
         self._in_contact = touching
+
+
+def _displacement_speed(last: tuple[float, dict], pid: str, xy: tuple, now: float) -> float:
+    """A person's speed from its displacement since the last step [m/s] (0 if unknown)."""
+    then, positions = last
+    before = positions.get(pid)
+    if before is None or not now > then:
+        return 0.0
+    return math.hypot(xy[0] - before[0], xy[1] - before[1]) / (now - then)

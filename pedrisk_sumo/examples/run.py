@@ -20,12 +20,16 @@ def run_example(
     config: ControllerConfig | None = None,
     seed: int = 0,
     on_step: Callable[[Any, Any], None] | None = None,
+    sumo_contacts: bool = True,
 ) -> ExampleResult:
     """Run ``ex`` in ``session`` (a :class:`~pedrisk_sumo.sumo.session.SumoSession`)
     with ``controller`` attached to the ego (None: SUMO's own driver drives it).
 
     ``on_step(conn, handle)`` is called after every step with the ego in the
-    simulation (``handle`` is None for SUMO's driver)."""
+    simulation (``handle`` is None for SUMO's driver). ``sumo_contacts``:
+    count SUMO's driver's contacts with pedestrians (a context subscription
+    of the persons near the ego, which SUMO computes in its step: the
+    benchmark leaves it out of SUMO's own step)."""
     conn = session.load(sumo_args(ex, seed))
     res = ExampleResult(ex.name, controller or "sumo", session.backend, seed)
     walkers = Jaywalkers(conn, ex.jaywalkers, ex.ego) if ex.jaywalkers else None
@@ -39,7 +43,7 @@ def run_example(
         started = time.perf_counter()
         handle = attach_controller(conn, ex.ego, controller, config)
         res.attach_seconds = time.perf_counter() - started
-    observer = Observer(conn, ex.ego, res)
+    observer = Observer(conn, ex.ego, res, sumo_contacts=sumo_contacts)
     for _ in range(ex.max_steps):
         if walkers is not None:
             walkers.step(conn.simulation.getTime())

@@ -56,6 +56,18 @@ def test_the_city_example_is_not_trivially_safe():
     assert res.contacts_moving
 
 
+@pytest.mark.parametrize("backend", ["libsumo", pytest.param("traci", marks=pytest.mark.slow)])
+def test_sumos_own_driver_runs_into_a_jaywalker_it_cannot_see(backend):
+    """The reference the city examples' travel times are measured against:
+    SUMO's driver sees only the persons SUMO walks, so it drives through the
+    mid-block pedestrian a script moves (the observer counts the contact from
+    SUMO's positions and the person's displacement; SUMO reports no collision)."""
+    res = _run("hersfeld", backend, None)
+    assert res.arrived and res.person_collisions == 0
+    assert "jaywalker1" in res.contacts_moving
+    assert res.closest[1] < 0.0
+
+
 def test_an_unknown_net_is_named():
     with pytest.raises(
         UnknownNameError,
