@@ -45,9 +45,10 @@ def test_the_busy_city_is_driven_clean(name, backend):
             "hersfeld-rush",
             marks=pytest.mark.xfail(
                 strict=True,
-                reason="not met: 187.9 s beside SUMO's driver's 99.5 s (1.89x; seeds 1-3 "
-                "1.89-1.94x): the proposed controller's risk policy drives at 2/3 or 1/3 of the "
-                "limit through the crowd and meets a red light SUMO's driver did not (docs/attach.md)",
+                reason="not met: 187.6 s beside SUMO's driver's 99.5 s (1.89x; seeds 1-3 "
+                "1.83-1.93x): 12-16 s for the jaywalkers (SUMO's driver runs into one), the rest "
+                "one red phase SUMO's driver did not meet; b1 misses it on 3 seeds of 4 "
+                "(docs/attach.md, 'The city at rush hour')",
             ),
         ),
         "berlin",
