@@ -112,10 +112,14 @@ def summary(res: ExampleResult, sumo: ExampleResult) -> list[str]:
         )
     else:
         lines.append(f"ego did not arrive (gave up at t = {res.end_time:.1f} s)")
+    why = (
+        " (it does not see a person SUMO does not walk, and SUMO reports no collision with one)"
+        if sumo.contacts_moving or sumo.contacts_standing
+        else ""
+    )
     lines.append(
         f"SUMO's own driver's contacts with pedestrians: {_contacts(sumo.contacts_moving)} moving, "
-        f"{_contacts(sumo.contacts_standing)} standing (it does not see a person SUMO does not "
-        "walk, nor does SUMO report the collision)"
+        f"{_contacts(sumo.contacts_standing)} standing{why}"
     )
     lines.append(
         f"ms per step: {res.ms_per_step:.2f} attached, {sumo.ms_per_step:.2f} with SUMO's driver "
