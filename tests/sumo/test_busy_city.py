@@ -60,6 +60,20 @@ def test_the_busy_city_takes_at_most_one_and_a_half_times_sumos_driver(name, bac
 
 
 @pytest.mark.slow
+@pytest.mark.xfail(
+    strict=True,
+    reason="not met: 880-940 walking at the published count's 212 flows; more flows jam SUMO's "
+    "walkers at Friedrichstrasse without end, and a shorter SUMO jam time gridlocks the cars "
+    "(sumo_nets/berlin/README.md)",
+)
+@pytest.mark.parametrize("backend", BACKENDS)
+def test_berlin_has_at_least_a_thousand_sumo_persons_walking_through_the_egos_trip(backend):
+    """The crowd the issue asks of the second district (sumo_nets/berlin/README.md)."""
+    res = _run("berlin", backend)
+    assert res.persons_walking[0] >= 1000
+
+
+@pytest.mark.slow
 @pytest.mark.parametrize("name", NETS)
 def test_the_busy_city_is_the_same_on_both_backends(name):
     a, b = _run(name, "libsumo"), _run(name, "traci")
