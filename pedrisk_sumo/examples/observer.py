@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 from collections import Counter
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -125,7 +126,9 @@ class Observer:
         self._subscribed = False  #: the persons near SUMO's own driver's ego (no snapshot)
         self._radii: dict[str, float] = {}
         #: (time [s], positions by person) of the last step, for the speed of
-        #: a person moved with ``moveToXY`` (SUMO gives it 0 in a waiting stage)
+        #: a person moved with ``moveToXY``: SUMO gives it the speed of its
+        #: waiting stage, so a person is taken at the higher of SUMO's speed and
+        #: its displacement's
         self._last_positions: tuple[float, dict] = (math.nan, {})
 
     def step(self, snap: Snapshot | None, handle: Any = None) -> None:
@@ -249,7 +252,7 @@ class Observer:
             self._radii[pid] = 0.5 * self._conn.person.getWidth(pid)
         return self._radii[pid]
 
-    def _count_contacts(self, gaps) -> None:
+    def _count_contacts(self, gaps: Iterable[tuple[str, float, float]]) -> None:
         """Count the contacts among (person, gap to the ego's outline [m], speed [m/s])."""
         res = self._result
         touching = set()
