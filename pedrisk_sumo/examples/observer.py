@@ -29,12 +29,11 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import traci.constants as tc
-from sumolib.geomhelper import fromNaviDegree
 
-from pedrisk_sumo.core.geometry import Footprint
 from pedrisk_sumo.core.snapshot import Snapshot
 from pedrisk_sumo.core.standing import STANDING_BOUND_S, STANDING_MPS, SWEPT_MARGIN_M
 from pedrisk_sumo.core.traffic import GIVE_WAY, JUNCTION_BLOCKED, RED_STATES, YELLOW_STATES
+from pedrisk_sumo.sumo.reader import sumo_footprint
 
 #: A pedestrian moves at more than this when it is in contact [m/s]; chosen
 #: here: SUMO's walkers stand at 0 and walk at 0.5 m/s or more even when
@@ -123,7 +122,9 @@ class Observer:
         self._colliding: set[tuple[str, str]] = set()
         self._stand: list | None = None  #: [start, duration, unexplained, (reason, who)]
         self._sumo_contacts_on = sumo_contacts  #: count SUMO's own driver's contacts
-        self._subscribed = False  #: the persons near SUMO's own driver's ego (no snapshot)
+        #: SUMO's own driver's ego's length and width, read when the persons
+        #: near it are subscribed (None: not yet)
+        self._ego_size: dict[int, float] | None = None
         self._radii: dict[str, float] = {}
         #: (time [s], positions by person) of the last step, for the speed of
         #: a person moved with ``moveToXY``: SUMO gives it the speed of its
@@ -225,17 +226,20 @@ class Observer:
     def _sumo_contacts(self) -> None:
         """Contacts of SUMO's own driver, from SUMO's positions (module docstring)."""
         conn, ego = self._conn, self._ego
-        if not self._subscribed:  # the persons near the ego, on either backend in one call
+        if self._ego_size is None:  # the persons near the ego, on either backend in one call
             conn.vehicle.subscribeContext(
                 ego, tc.CMD_GET_PERSON_VARIABLE, CONTACT_REACH_M,
                 [tc.VAR_POSITION, tc.VAR_SPEED],
             )  # fmt: skip
-            self._subscribed = True
-        x, y = conn.vehicle.getPosition(ego)
-        footprint = Footprint.from_front(
-            x, y, fromNaviDegree(conn.vehicle.getAngle(ego)),
-            conn.vehicle.getLength(ego), conn.vehicle.getWidth(ego),
-        )  # fmt: skip
+            self._ego_size = {
+                tc.VAR_LENGTH: conn.vehicle.getLength(ego),
+                tc.VAR_WIDTH: conn.vehicle.getWidth(ego),
+            }
+        footprint = sumo_footprint({
+            tc.VAR_POSITION: conn.vehicle.getPosition(ego),
+            tc.VAR_ANGLE: conn.vehicle.getAngle(ego),
+            **self._ego_size,
+        })  # fmt: skip
         near = conn.vehicle.getContextSubscriptionResults(ego) or {}
         now, last = conn.simulation.getTime(), self._last_positions
         positions = {pid: v[tc.VAR_POSITION] for pid, v in near.items()}

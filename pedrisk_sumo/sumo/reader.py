@@ -311,9 +311,7 @@ class SumoReader:
         road = self._path.road
         if road is None:
             raise RuntimeError(f"vehicle {ego!r} is on no lane (teleporting?)")
-        footprint = Footprint.from_front(
-            x, y, fromNaviDegree(raw[tc.VAR_ANGLE]), raw[tc.VAR_LENGTH], raw[tc.VAR_WIDTH]
-        )
+        footprint = sumo_footprint(raw)
         s = self._path.s_of(lane, lane_pos, x, y)
         speed = raw[tc.VAR_SPEED]
         ego_view = EgoView(ego, footprint, s, speed, raw[tc.VAR_ACCELERATION])
@@ -487,7 +485,14 @@ class SumoReader:
         return PedestrianPlace(ON_SIDEWALK, None, waiting)
 
 
-def _vehicle_view(vid: str, raw: dict) -> VehicleView:
+def sumo_footprint(raw: Mapping[int, Any]) -> Footprint:
+    """A vehicle's outline from SUMO's variables of it (by ``traci.constants``
+    number): its front-bumper centre ``VAR_POSITION``, its navigational
+    ``VAR_ANGLE`` [degrees], ``VAR_LENGTH`` and ``VAR_WIDTH`` [m]."""
     (x, y), heading = raw[tc.VAR_POSITION], fromNaviDegree(raw[tc.VAR_ANGLE])
-    footprint = Footprint.from_front(x, y, heading, raw[tc.VAR_LENGTH], raw[tc.VAR_WIDTH])
+    return Footprint.from_front(x, y, heading, raw[tc.VAR_LENGTH], raw[tc.VAR_WIDTH])
+
+
+def _vehicle_view(vid: str, raw: dict) -> VehicleView:
+    footprint = sumo_footprint(raw)
     return VehicleView(vid, footprint, raw[tc.VAR_SPEED], bool(raw[tc.VAR_STOPSTATE] & 1))
